@@ -25,6 +25,12 @@ kinetic energy as `wall.max_kinetic_energy`.
 Figure 1 fields are taken from a second run that stops when the beam reaches 1.5 mm (same
 loading rate), since `femdem run` writes the element and joint tables of the final state.
 
+Penalty sensitivity (Figure 2, right panel; full mode, or `--penalty-factors F1,F2`): the 3 mm
+curve of the paper's wall reading again with p_n, then p_t, multiplied by each factor (full:
+0.1 and 10), at a 0.5 s loading (`--sensitivity-duration`) to keep the full run within budget,
+beside the Table 1 curve at the same loading. The wall-dimension sensitivity is the left panel
+(one curve per E13 reading; full mode runs both).
+
 Tresca stress (errata A02). Adopted reading: "a similar wall without failure" (paper Section 2)
 = the same wall whose joints cannot open or slide: every joint bonded, elastic with the Table 1
 penalties (bond penalty p_f = p_n), with strengths c = f_t = 1e15 Pa that no traction of the
@@ -66,14 +72,15 @@ def read_csv(path):
     return np.genfromtxt(lines, delimiter=",", names=True)
 
 
-def make_model(femdem, work, tag, wall_reading, mesh_size, duration, stop_fraction, alpha):
+def make_model(femdem, work, tag, wall_reading, mesh_size, duration, stop_fraction, alpha,
+               extra_args=()):
     """Builds the wall, turns it into a damped dynamic run over [0, duration * stop_fraction]."""
     path = os.path.join(work, f"{tag}.json")
     cmd = [femdem, "build", "wall", "--reading", WALL_READINGS[wall_reading],
            "--max-displacement", repr(MAX_DISPLACEMENT), "--vtk", "no", "-o", path]
     if mesh_size > 0:
         cmd += ["--mesh", "max-size", "--mesh-size", repr(mesh_size)]
-    cmd += EXTRA_BUILD_ARGS
+    cmd += EXTRA_BUILD_ARGS + list(extra_args)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     with open(path, encoding="utf-8") as f:
         model = json.load(f)
@@ -222,6 +229,39 @@ def one_reading(femdem, work, wall_reading, mesh_size, duration, alpha):
     }
 
 
+def penalty_sensitivity(femdem, work, mesh_size, duration, alpha, factors, base, main_run):
+    """Figure 2 sensitivity (issue: "how the curve moves with the penalty values"): the 3 mm
+    curve run of the paper's wall reading with p_n, then p_t, scaled by each factor (the other
+    penalty at its Table 1 value), all at loading duration `duration`, beside the Table 1 curve
+    at the same duration (the main run's when its duration is the same, else one more run).
+    `base` = the builder's (p_n, p_t) [N/m3]."""
+    curves = []
+    if not factors:
+        return curves
+    cases = [("pn", base[0], f) for f in factors] + [("pt", base[1], f) for f in factors]
+    if main_run is None:
+        cases.insert(0, ("pn", base[0], 1.0))
+    else:
+        curves.append({"tag": "paper_table1", "key": "table1", "factor": 1.0, "seconds": 0.0,
+                       "d_mm": main_run["d_mm"], "f_kn": main_run["f_kn"]})
+    for key, value, factor in cases:
+        tag = "paper_table1" if factor == 1.0 else f"paper_{key}x{factor:g}"
+        model, _ = make_model(femdem, work, tag, "paper", mesh_size, duration, 1.0, alpha,
+                              [f"--{key}", repr(value * factor)])
+        print(f"{EXPERIMENT}: sensitivity {key} x {factor:g}: running to 3 mm ...",
+              file=sys.stderr)
+        out = os.path.join(work, tag + "_out")
+        _, seconds = run_model(femdem, model, out)
+        beam = read_csv(os.path.join(out, "beam_reactions.csv"))
+        curves.append({"tag": tag, "key": "table1" if factor == 1.0 else key,
+                       "factor": factor, "seconds": seconds,
+                       "d_mm": (beam["top_beam_ux"] * 1e3).tolist(),
+                       "f_kn": (beam["top_beam_fx"] * 1e-3).tolist()})
+        print(f"{EXPERIMENT}: sensitivity {key} x {factor:g}: done in {seconds:.1f} s",
+              file=sys.stderr)
+    return curves
+
+
 def main() -> int:
     ap = driver_arguments(EXPERIMENT, __doc__)
     ap.add_argument("--femdem", default=os.path.join(ROOT, "build", "solver", "cli", "femdem"))
@@ -233,6 +273,12 @@ def main() -> int:
                     help="mass-proportional damping alpha [1/s] of the dynamic relaxation")
     ap.add_argument("--wall-readings", default=None,
                     help="comma list of E13 readings to run (quick: paper; full: all)")
+    ap.add_argument("--penalty-factors", default=None,
+                    help="comma list of factors applied to p_n, then p_t, for the Figure 2 "
+                         "sensitivity curves (quick: none, full: 0.1,10; 'none' = skip)")
+    ap.add_argument("--sensitivity-duration", type=float, default=0.5,
+                    help="loading duration [s] of the penalty sensitivity runs (default 0.5, "
+                         "the quick budget's, to keep the full run within its time budget)")
     ap.add_argument("--pn", type=float, default=None,
                     help="normal joint penalty [N/m3] (default: the builder's, Table 1)")
     ap.add_argument("--pt", type=float, default=None,
@@ -265,6 +311,14 @@ def main() -> int:
     runs = [one_reading(args.femdem, work, n, mesh_size, duration, args.damping) for n in names]
     main_run = runs[0]
     values = model_inputs(main_run["built"])
+    factors_arg = args.penalty_factors or ("none" if quick else "0.1,10")
+    factors = [] if factors_arg == "none" else [float(f) for f in factors_arg.split(",")]
+    joint = main_run["built"]["interfaces"][0]
+    sens_duration = args.sensitivity_duration
+    sensitivity = penalty_sensitivity(
+        args.femdem, work, mesh_size, sens_duration, args.damping, factors,
+        (joint["pn"], joint["pt"]),
+        main_run if (sens_duration == duration and names[0] == "paper") else None)
     values.update({
         "fig1.prescribed_displacement": main_run["fig1_d_mm"],
         "fig1.tresca_max": main_run["tresca_nofail" if a02 == "no_failure"
@@ -277,7 +331,8 @@ def main() -> int:
         "wall.joint_segments": main_run["segments"],
         "wall.damping_force_bound": main_run["damping_force_bound"],
         "wall.max_kinetic_energy": main_run["max_kinetic_energy"],
-        "wall.run_time_s": sum(r["run_time_s"] for r in runs),
+        "wall.run_time_s": sum(r["run_time_s"] for r in runs)
+        + sum(c["seconds"] for c in sensitivity),
     })
     for d in (1.0, 2.0, 3.0):
         values[f"wall.reaction_{d:g}mm"] = float(np.interp(d, main_run["d_mm"],
@@ -287,7 +342,18 @@ def main() -> int:
     series = {}
     for r in runs:
         series[r["tag"]] = {"x": r["d_mm"], "y": r["f_kn"], "x_label": "d [mm]",
-                            "y_label": "F [kN]", "label": r["tag"]}
+                            "y_label": "F [kN]", "label": r["tag"], "group": "wall_reading"}
+    for c in (c for c in sensitivity if c["key"] != "table1"):
+        values[f"wall.sensitivity.{c['key']}_x{c['factor']:g}.reaction_3mm"] = float(
+            np.interp(3.0, c["d_mm"], c["f_kn"]))
+    sensitivity_series = {c["tag"]: {"x": c["d_mm"], "y": c["f_kn"], "x_label": "d [mm]",
+                                     "y_label": "F [kN]", "group": "penalty", "key": c["key"],
+                                     "factor": c["factor"],
+                                     "label": ("Table 1 penalties" if c["key"] == "table1"
+                                               else f"{c['key']} x {c['factor']:g}")
+                                     + f" ({sens_duration:g} s loading)"}
+                          for c in sensitivity}
+    series.update(sensitivity_series)
     same_run_elements = os.path.join(main_run["fig1_dir"], "elements.csv")
     fig1 = {"elements": main_run["nofail_elements"] if a02 == "no_failure"
             else same_run_elements,
