@@ -112,3 +112,21 @@ TEST(IdentifyCli, UsageErrorsExitWithTwo) {
 }
 
 }  // namespace
+
+// The shipped example (examples/identify_stack_stiffness.json, quoted in README.md) runs as is on
+// the example model and recovers the stone's E. Bound: the synthetic noise is uniform within
+// +-2.5 % of the data's RMS, so the least-squares estimate of the compliance 1/E errs by at most
+// 2.5 % x RMS(d) / RMS(E-part of d) (Cauchy-Schwarz on the linearised normal equation). The two
+// joints add 2/pn = 6.7e-12 m/Pa to the blocks' 1.0 m / E = 3.1e-11 m/Pa, so
+// RMS(d) / RMS(E-part) <= 1.215 and |E - E_true| / E_true <= 3.04 %.
+TEST(IdentifyCli, ShippedExampleRecoversTheStoneModulus) {
+  const fs::path d = scratch("example");
+  ASSERT_EQ(run(std::string("'" FEMDEM_SOURCE_DIR "/examples/identify_stack_stiffness.json' -o ") +
+                (d / "out").string()),
+            0);
+  const json s = json::parse(slurp(d / "out" / "summary.json"));
+  ASSERT_EQ(s["parameters"].size(), 1u);
+  const json& e = s["parameters"][0];
+  const double rel = std::fabs(e["estimate"].get<double>() / e["true"].get<double>() - 1.0);
+  EXPECT_LT(rel, 0.0304) << "E estimate " << e["estimate"];
+}
