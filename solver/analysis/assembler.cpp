@@ -18,7 +18,8 @@ namespace {
 // A joint element (fixed pairing of the two edges, small sliding) is handed over to the
 // general contact detection once the blocks have moved apart along or across it by more
 // than this fraction of its length: beyond that the reference pairing no longer describes
-// which points face each other. Only broken (or dry) joints are handed over.
+// which points face each other. Only broken (or dry) joints are handed over, and only when
+// contact detection is on (otherwise nothing would take over: the joint keeps the interface).
 constexpr double kJointHandoverFraction = 0.1;
 
 // Plane thickness used by all interface forces (plane strain: unit thickness).
@@ -166,7 +167,7 @@ struct Assembler::Impl {
     committed = trial;
     contacts.commit();
     // Hand broken or dry joints over to the contact detection once they slid or opened far.
-    for (std::size_t j = 0; j < joints.size(); ++j) {
+    for (std::size_t j = 0; j < joints.size() && model.contact.enabled; ++j) {
       if (!joint_active[j]) continue;
       const InterfaceLaw& law = laws[joint_law[j]];
       bool all_broken = true;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "mesh/mesh.h"
 
@@ -111,7 +112,7 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
   trial_.clear();
   trial_committed_ = false;
   if (!settings_.enabled) return;
-  const std::vector<Vec2> x = positions(u);
+  std::vector<Vec2> x = positions(u);
   update_candidates_at(x);
   const ContactDetectionOptions& det = options_.detection;
   const std::vector<Aabb> boxes = narrow_phase_boxes(boundary_, x, det);
@@ -128,15 +129,18 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
           suppressed_(slave_node, nc.master_block, nc.master_edge - boundary_.block_edge_begin[nc.master_block]))
         continue;
 
-      // History: the committed anchor carried to the current edge, or a fresh anchor.
+      // History: the committed anchor carried to the current edge when the contact was already
+      // closed in the committed state; a contact that closes now is anchored where it touched.
       // The tributary length is frozen when the contact starts.
       double xi_anchor = nc.xi;
       double tributary = nc.tributary;
       const auto it = committed_.find(key(slave_node, nc.master_block));
-      if (it != committed_.end()) {
+      if (it != committed_.end()) tributary = it->second.tributary;
+      if (it != committed_.end() && it->second.closed) {
         const double carried = anchor_on_edge(it->second, nc.master_edge, x);
         if (std::isfinite(carried)) xi_anchor = carried;
-        tributary = it->second.tributary;
+      } else if (nc.gap < 0.0) {
+        xi_anchor = touch_anchor(slave_node, me.n0, me.n1, nc.xi, nc.gap);
       }
 
       Eigen::Matrix<double, 6, 1> xe;
@@ -175,19 +179,44 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
       trial_.push_back(rec);
     }
   }
+  x_trial_ = std::move(x);
+}
+
+double ContactManager::touch_anchor(int slave_node, int n0, int n1, double xi, double gap) const {
+  // Stick begins where the node touched the master edge, not where the evaluation finds it:
+  // with the relative motion taken linear over the increment from the committed configuration
+  // (c) to the current one, the gap g_c (1 - lambda) + g lambda vanishes at
+  // lambda = g_c / (g_c - g), and the anchor is the projection parameter there. Without this,
+  // every contact that closes would carry no tangential force in its first increment (a lost
+  // friction impulse w mu |tn| dt per landing in explicit dynamics). A node already
+  // penetrating in the committed state (a contact released by a joint handover) touched at
+  // the start of the increment, lambda = 0.
+  if (x_committed_.empty()) return xi;  // no committed configuration yet
+  const Vec2 xs = x_committed_[slave_node], x1 = x_committed_[n0];
+  const Vec2 d = x_committed_[n1] - x1;
+  const double L2 = d.squaredNorm();
+  if (!(L2 > 0.0)) return xi;
+  const Vec2 n(d.y(), -d.x());  // the master's outward normal, times L
+  const double xi_c = (xs - x1).dot(d) / L2;
+  const double g_c = (xs - x1).dot(n) / std::sqrt(L2);
+  const double lambda = g_c > 0.0 ? g_c / (g_c - gap) : 0.0;
+  return xi_c + lambda * (xi - xi_c);
 }
 
 void ContactManager::commit() {
   committed_.clear();
   for (const ContactRecord& r : trial_) {
-    committed_[key(r.slave_node, r.master_block)] = Anchor{r.master_edge, r.xi_anchor, r.tributary};
+    committed_[key(r.slave_node, r.master_block)] = Anchor{r.master_edge, r.xi_anchor, r.tributary, r.gap < 0.0};
     dissipated_committed_ += r.dissipation;
   }
+  if (!x_trial_.empty()) x_committed_.swap(x_trial_);
+  x_trial_.clear();
   trial_committed_ = true;
 }
 
 void ContactManager::rollback() {
   trial_.clear();
+  x_trial_.clear();
   trial_committed_ = false;
 }
 

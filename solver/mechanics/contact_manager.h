@@ -118,6 +118,7 @@ class ContactManager {
     int edge = -1;        // global master edge id the anchor lives on
     double xi = 0.0;      // anchor parameter on that edge
     double tributary = 0.0;  // effective tributary length frozen at the contact's start [m]
+    bool closed = false;     // penetrating (gap < 0) in the committed state
   };
   std::uint64_t key(int slave_node, int master_block) const {
     return static_cast<std::uint64_t>(slave_node) * static_cast<std::uint64_t>(num_blocks_) +
@@ -128,6 +129,10 @@ class ContactManager {
   // The committed anchor expressed on `edge` (arc length along the master boundary), or NaN
   // when the two edges are not on one boundary loop.
   double anchor_on_edge(const Anchor& a, int edge, const std::vector<Vec2>& x) const;
+  // Stick anchor of a contact that closes in this increment (gap < 0 now, not penetrating in
+  // the committed state): the projection parameter on edge (n0, n1) at the point where the gap
+  // changed sign, the relative motion taken linear from the committed positions.
+  double touch_anchor(int slave_node, int n0, int n1, double xi, double gap) const;
 
   const Mesh& mesh_;
   ContactBoundary boundary_;
@@ -148,6 +153,8 @@ class ContactManager {
   int rebuilds_ = 0;
 
   std::unordered_map<std::uint64_t, Anchor> committed_;
+  std::vector<Vec2> x_committed_;  // node positions of the committed evaluation (empty before)
+  std::vector<Vec2> x_trial_;      // node positions of the last evaluation
   double dissipated_committed_ = 0.0;
   std::vector<ContactRecord> trial_;
   bool trial_committed_ = false;  // commit() since the last evaluation (its work is counted)

@@ -8,7 +8,7 @@
 // equilibrium under the normal component of gravity (a sudden normal load would make the
 // penalty contact bounce, modulating the friction force); the tangential component (or the
 // launch velocity) is then applied at t = 0. The joint element carries the contact while the
-// slip is small, the node-to-segment contact after it.
+// slip is small, the node-to-segment contact after it (if contact detection is on).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,17 +107,20 @@ TEST(FrictionDynamics, BlockOnInclineSticksBelowTheFrictionAngle) {
   EXPECT_LT(std::abs(s.x.back() - s.x.front()), 1e-5);
 }
 
-// DISABLED: measures a = 1.636 m/s^2 against 1.607 (1.8 % high, the issue asks for 1 %), while
-// the contact module's own incline test (tests/contact, node-to-segment contact only) is within
-// 0.04 %. The difference lies in the joint element's small-sliding friction or in its handover
-// to the contact detection after 10 % of the segment length; under investigation (issue 3 note).
-TEST(FrictionDynamics, DISABLED_BlockOnInclineSlidesWithCoulombAcceleration) {
+// The slider rocks on its base (the tangential load comes suddenly, the friction at the base
+// tilts it) and its trailing corners lift off and land again; after 0.05 m of slip (10 % of the
+// joint) the joint hands over to the node-to-segment contact. Measured 0.008 % (1.8 % high
+// before closing contacts were anchored where they touch: each landing lost one time step of
+// friction).
+TEST(FrictionDynamics, BlockOnInclineSlidesWithCoulombAcceleration) {
   const double theta = std::atan(1.4 * kMu);  // tan(theta) = 0.7 > mu
   const SliderTrack s = run_slider(slider_model(kG * std::sin(theta), -kG * std::cos(theta), 0.4), kG * std::cos(theta), 0.0);
+  // Analytic: rigid block in steady sliding, a = g (sin(theta) - mu cos(theta)).
   const double a_exact = kG * (std::sin(theta) - kMu * std::cos(theta));
   // Fit after 0.05 s: the first milliseconds are the elastic loading of the sticking contact.
   const double a = fitted_acceleration(s, 0.05);
   EXPECT_NEAR(a, a_exact, 0.01 * a_exact);  // issue 3: within 1 %
+  ASSERT_GT(s.x.back() - s.x.front(), 0.2 * 0.5);  // slid past the handover (10 % of the 0.5 m joint)
 }
 
 TEST(FrictionDynamics, LaunchedBlockStopsAfterV0SquaredOverTwoMuG) {
@@ -125,6 +128,19 @@ TEST(FrictionDynamics, LaunchedBlockStopsAfterV0SquaredOverTwoMuG) {
   const SliderTrack s = run_slider(slider_model(0.0, -kG, 1.5 * t_stop), kG, v0);
   EXPECT_LT(std::abs(s.v.back()), 1e-2 * v0) << "the block must have stopped";
   EXPECT_NEAR(s.x.back() - s.x.front(), d_exact, 0.005 * d_exact);  // issue 3: within 0.5 %
+}
+
+// With contact detection off nothing could take over from the dry joint, so it is not handed
+// over: it carries the block over the whole 0.10 m (20 % of its length; a flat joint's
+// kinematics are exact for any slip under a rigid translation), and the stopping distance is
+// the same (before, the joint was dropped at 10 % and the block fell through the base).
+TEST(FrictionDynamics, WithoutContactDetectionTheDryJointCarriesTheSlide) {
+  const double v0 = 1.0, d_exact = v0 * v0 / (2 * kMu * kG), t_stop = v0 / (kMu * kG);
+  json m = slider_model(0.0, -kG, 1.5 * t_stop);
+  m["contact"] = {{"enabled", false}};
+  const SliderTrack s = run_slider(m, kG, v0);
+  EXPECT_LT(std::abs(s.v.back()), 1e-2 * v0) << "the block must have stopped";
+  EXPECT_NEAR(s.x.back() - s.x.front(), d_exact, 0.005 * d_exact);  // as above: within 0.5 %
 }
 
 }  // namespace

@@ -144,5 +144,76 @@ TEST(ContactDynamics, BlockSticksBelowTheFrictionAngle) {
   EXPECT_LT(std::abs(r.late_displacement), 1e-9);
 }
 
+// Oblique landing without gravity: a block moving at (vx, -vy) onto the fixed ground, fast
+// enough along it that every contact point slides throughout the impact. Each contact then
+// carries exactly mu |tn| against the motion, so the tangential impulse is mu times the normal
+// one: Delta p_x = -mu Delta p_y (Coulomb's law integrated over the impact, the rigid-body
+// impact theory of Routh; Brach, Mechanical Impact Dynamics, Wiley 1991, ch. 3). With central
+// differences the identity holds step by step, to round-off, provided that every contact carries
+// its friction from the increment in which it closes: anchoring a closing contact at its current
+// projection instead loses w mu |tn| dt per corner (0.8 % of the tangential impulse here).
+TEST(ContactDynamics, SlidingLandingTransfersMuTimesTheNormalImpulse) {
+  Mesh m;
+  test::add_rectangle(m, -3.0, -0.5, 3.0, 0.0);
+  test::add_rectangle(m, 0.0, 1e-6, 0.5, 0.25);  // 1 micrometre above the ground
+  Material stone;
+  stone.E = 1e9;
+  stone.nu = 0.2;
+  stone.rho = 2500.0;
+  const TriangleMaterial mat = TriangleMaterial::from(stone, PlaneKind::PlaneStress, 1.0);
+  InterfaceProperties dry;
+  dry.pn = 1e10;
+  dry.pt = 1e10;
+  dry.mu = 0.5;
+  ContactManager cm(m, 1.0, ContactSettings{}, {dry}, [](int, int) { return 0; });
+  const int n = m.num_nodes(), first = m.blocks[1].first_node;
+  std::vector<TriangleReference> refs;
+  std::vector<double> mass(n, 0.0);
+  for (int t = m.blocks[1].first_triangle; t < m.num_triangles(); ++t) {
+    const std::array<int, 3>& tri = m.triangles[t];
+    refs.push_back(TriangleReference::from(m.nodes[tri[0]], m.nodes[tri[1]], m.nodes[tri[2]]));
+    for (int a = 0; a < 3; ++a) mass[tri[a]] += triangle_lumped_mass(refs.back(), mat);
+  }
+  const double vx = 1.0, vy = 0.1;  // [m/s]; tangential impulse <= 2 mu m vy = 0.1 m vx
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * n), v = u, f = u;
+  for (int i = first; i < n; ++i) v.segment<2>(2 * i) = Vec2(vx, -vy);
+  auto momentum = [&]() {
+    Vec2 p = Vec2::Zero();
+    for (int i = first; i < n; ++i) p += mass[i] * v.segment<2>(2 * i);
+    return p;
+  };
+  const Vec2 p0 = momentum();
+  // dt = 5e-5 s: about a tenth of the contact period 2 pi sqrt(m / (pn w)) ~ 2 ms (stable).
+  const double dt = 5e-5;
+  bool touched = false;
+  int steps = 0, stuck = 0;
+  for (; steps < 4000; ++steps) {  // leapfrog: v holds v_{n+1/2}
+    f.setZero();
+    cm.add_internal_force(u, f, nullptr);
+    touched = touched || cm.num_penetrating() > 0;
+    if (touched && cm.contacts().empty()) break;  // rebounded and clear of the ground
+    for (const ContactRecord& r : cm.contacts()) stuck += r.gap < 0.0 && !r.slipping ? 1 : 0;
+    int k = 0;
+    for (int t = m.blocks[1].first_triangle; t < m.num_triangles(); ++t, ++k) {
+      Vec6d x;
+      for (int a = 0; a < 3; ++a) x.segment<2>(2 * a) = m.nodes[m.triangles[t][a]] + u.segment<2>(2 * m.triangles[t][a]);
+      const Vec6d fe = triangle_force<double>(refs[k], mat, x);
+      for (int a = 0; a < 3; ++a) f.segment<2>(2 * m.triangles[t][a]) += fe.segment<2>(2 * a);
+    }
+    cm.commit();
+    for (int i = first; i < n; ++i) {
+      v.segment<2>(2 * i) -= dt * f.segment<2>(2 * i) / mass[i];
+      u.segment<2>(2 * i) += dt * v.segment<2>(2 * i);
+    }
+  }
+  ASSERT_TRUE(touched);
+  ASSERT_LT(steps, 4000) << "the block did not leave the ground";
+  EXPECT_EQ(stuck, 0) << "contact evaluations in stick (a closing contact without friction)";
+  const Vec2 dp = momentum() - p0;
+  EXPECT_GT(dp.y(), 1.5 * p0.norm() * vy / std::hypot(vx, vy));  // it bounced (penalty: nearly elastic)
+  // Round-off of the summed forces over ~100 steps: 1e-9 of the impulse.
+  EXPECT_NEAR(dp.x(), -dry.mu * dp.y(), 1e-9 * dp.y());
+}
+
 }  // namespace
 }  // namespace femdem
