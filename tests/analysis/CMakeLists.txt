@@ -4,4 +4,5 @@ femdem_add_gtest(NAME test_analysis_verification LABEL verification SOURCES
   test_static_vs_dynamic.cpp
   test_cantilever_convergence.cpp
   test_femdem_forward_model.cpp
-  test_friction_dynamics.cpp)
+  test_friction_dynamics.cpp
+  test_joint_contact_handover.cpp)
