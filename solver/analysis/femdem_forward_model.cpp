@@ -2,10 +2,26 @@
 // identification/forward_model.h): patch the model file's JSON with the trial parameters, read
 // and mesh it, run its analysis, return control-point displacements.
 //
-// Problem-file options (the keys of its "model" object besides "file"):
+// Problem-file options (the keys of its "model" object besides "file"; docs/identification.md
+// section 6):
 //   "outputs": "uy" (default: the vertical displacement of every output.control_points entry,
 //              in file order: the paper's 78 bridge measurements), "ux", or "uxuy" (both,
 //              interleaved per point).
+//   "analysis": absent = the model file's own analysis; "static" = static equilibrium (the
+//              file's static settings); "explicit_snapshot" = explicit dynamics from rest, the
+//              displacements read at one instant, as the authors of the bridge study compared
+//              them (their Y runs were stopped and the frame at t = 0.0825 s read; NOTES item 5,
+//              errata A12). With "explicit_snapshot":
+//     "snapshot_time" (required, > 0 [s]): the instant read. The run stops after
+//              n = ceil(T / dt) steps, at t_n = n dt >= T: choose a time step that divides T
+//              (the authors' 5e-6 s divides 0.0825 s) to read T itself;
+//     "time_step" (> 0 [s]): overrides the file's dynamic time step (default: the file's, or
+//              the solver's stable-step estimate when the file is static or says "auto");
+//     "viscous_damping" (>= 0 [Pa s]): the Kelvin-Voigt coefficient eta of every material
+//              (default: each material's own; the authors' bridge run: 1.2e6).
+//   Loads are applied at once (the file's load_ramp_time when it is dynamic, else 0).
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "analysis/simulation.h"
@@ -18,44 +34,113 @@ namespace femdem::identification {
 namespace {
 
 enum class Outputs { Uy, Ux, UxUy };
+enum class AnalysisOverride { AsModelFile, Static, ExplicitSnapshot };
 
-Outputs parse_outputs(const ForwardModelSpec& spec) {
-  Outputs out = Outputs::Uy;
+struct Options {
+  Outputs outputs = Outputs::Uy;
+  AnalysisOverride analysis = AnalysisOverride::AsModelFile;
+  double snapshot_time = 0.0;                                    // [s]
+  double time_step = 0.0;                                        // [s]; 0: not given
+  double viscous_damping = std::numeric_limits<double>::quiet_NaN();  // [Pa s]; NaN: not given
+};
+
+Options parse_options(const ForwardModelSpec& spec) {
+  Options o;
+  bool has_snapshot_time = false;
+  std::string snapshot_key_path;  // a snapshot-only key, to reject it without explicit_snapshot
+  auto number = [&](const std::string& path, const nlohmann::json& v, const char* what) {
+    if (!v.is_number()) throw InputError(spec.problem_file, path, std::string("expected a number: ") + what);
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) throw InputError(spec.problem_file, path, std::string("not finite: ") + what);
+    return x;
+  };
   for (auto it = spec.options.begin(); it != spec.options.end(); ++it) {
     const std::string path = spec.options_pointer + "/" + it.key();
-    if (it.key() == "file") continue;
-    if (it.key() != "outputs")
-      throw InputError(spec.problem_file, path, "unknown key for a FemDem model (known: file, outputs)");
-    if (!it.value().is_string()) throw InputError(spec.problem_file, path, "expected a string: uy, ux or uxuy");
-    const std::string v = it.value().get<std::string>();
-    if (v == "uy") out = Outputs::Uy;
-    else if (v == "ux") out = Outputs::Ux;
-    else if (v == "uxuy") out = Outputs::UxUy;
-    else throw InputError(spec.problem_file, path, "unknown outputs '" + v + "' (expected uy, ux or uxuy)");
+    const std::string& key = it.key();
+    const nlohmann::json& v = it.value();
+    if (key == "file") continue;
+    if (key == "outputs") {
+      if (!v.is_string()) throw InputError(spec.problem_file, path, "expected a string: uy, ux or uxuy");
+      const std::string s = v.get<std::string>();
+      if (s == "uy") o.outputs = Outputs::Uy;
+      else if (s == "ux") o.outputs = Outputs::Ux;
+      else if (s == "uxuy") o.outputs = Outputs::UxUy;
+      else throw InputError(spec.problem_file, path, "unknown outputs '" + s + "' (expected uy, ux or uxuy)");
+    } else if (key == "analysis") {
+      if (!v.is_string()) throw InputError(spec.problem_file, path, "expected a string: static or explicit_snapshot");
+      const std::string s = v.get<std::string>();
+      if (s == "static") o.analysis = AnalysisOverride::Static;
+      else if (s == "explicit_snapshot") o.analysis = AnalysisOverride::ExplicitSnapshot;
+      else throw InputError(spec.problem_file, path, "unknown analysis '" + s + "' (expected static or explicit_snapshot)");
+    } else if (key == "snapshot_time") {
+      o.snapshot_time = number(path, v, "the snapshot time [s]");
+      if (!(o.snapshot_time > 0)) throw InputError(spec.problem_file, path, "the snapshot time must be > 0 [s]");
+      has_snapshot_time = true;
+      snapshot_key_path = path;
+    } else if (key == "time_step") {
+      o.time_step = number(path, v, "the time step [s]");
+      if (!(o.time_step > 0)) throw InputError(spec.problem_file, path, "the time step must be > 0 [s]");
+      snapshot_key_path = path;
+    } else if (key == "viscous_damping") {
+      o.viscous_damping = number(path, v, "the Kelvin-Voigt coefficient [Pa s]");
+      if (o.viscous_damping < 0) throw InputError(spec.problem_file, path, "viscous damping must be >= 0 [Pa s]");
+      snapshot_key_path = path;
+    } else {
+      throw InputError(spec.problem_file, path,
+                       "unknown key for a FemDem model (known: file, outputs, analysis, snapshot_time, time_step, "
+                       "viscous_damping)");
+    }
   }
-  return out;
+  if (o.analysis == AnalysisOverride::ExplicitSnapshot && !has_snapshot_time)
+    throw InputError(spec.problem_file, spec.options_pointer + "/snapshot_time",
+                     "\"analysis\": \"explicit_snapshot\" needs the snapshot time [s]");
+  if (o.analysis != AnalysisOverride::ExplicitSnapshot && !snapshot_key_path.empty())
+    throw InputError(spec.problem_file, snapshot_key_path,
+                     "only used with \"analysis\": \"explicit_snapshot\"");
+  return o;
+}
+
+// The model as the options want it run.
+Model with_analysis(Model m, const Options& o) {
+  if (o.analysis == AnalysisOverride::Static) {
+    if (m.analysis.kind != Analysis::Kind::Static) m.analysis = Analysis{};  // static defaults
+    m.analysis.kind = Analysis::Kind::Static;
+  } else if (o.analysis == AnalysisOverride::ExplicitSnapshot) {
+    const bool was_dynamic = m.analysis.kind == Analysis::Kind::Dynamic;
+    DynamicSettings d = was_dynamic ? m.analysis.dynamics : DynamicSettings{};
+    d.duration = o.snapshot_time;
+    d.output_interval = 0.0;  // first and last frame only: the last is the snapshot
+    if (o.time_step > 0) d.time_step = o.time_step;
+    m.analysis.kind = Analysis::Kind::Dynamic;
+    m.analysis.dynamics = d;
+    if (!std::isnan(o.viscous_damping))
+      for (Material& mat : m.materials) mat.viscous_damping = o.viscous_damping;
+  }
+  return m;
 }
 
 }  // namespace
 
 std::unique_ptr<ForwardModel> make_femdem_forward_model(const ForwardModelSpec& spec) {
-  const Outputs which = parse_outputs(spec);
+  const Options opt = parse_options(spec);
   // Validate the unpatched model now: errors in the model file itself are input errors.
   const Model base = read_model_json(spec.model, spec.model_file);
   if (base.output.control_points.empty())
     throw InputError(spec.model_file, "/output/control_points", "a FemDem forward model needs control points");
-  const int per_point = which == Outputs::UxUy ? 2 : 1;
+  const int per_point = opt.outputs == Outputs::UxUy ? 2 : 1;
   const int n_out = per_point * static_cast<int>(base.output.control_points.size());
 
   const std::string source = spec.model_file;
-  JsonModelRunner runner = [which, source](const nlohmann::json& patched, std::vector<double>* outputs) {
-    Simulation sim(read_model_json(patched, source + " (with trial parameters)"));
+  JsonModelRunner runner = [opt, source](const nlohmann::json& patched, std::vector<double>* outputs) {
+    Simulation sim(with_analysis(read_model_json(patched, source + " (with trial parameters)"), opt));
     const RunResult r = run(sim, nullptr);
     if (!r.success) return false;
+    // A snapshot must be read at the requested instant: a run that stopped early is a failure.
+    if (opt.analysis == AnalysisOverride::ExplicitSnapshot && r.time < opt.snapshot_time * (1 - 1e-12)) return false;
     outputs->clear();
     for (const Vec2& d : r.control_displacements) {
-      if (which != Outputs::Uy) outputs->push_back(d.x());
-      if (which != Outputs::Ux) outputs->push_back(d.y());
+      if (opt.outputs != Outputs::Uy) outputs->push_back(d.x());
+      if (opt.outputs != Outputs::Ux) outputs->push_back(d.y());
     }
     return true;
   };

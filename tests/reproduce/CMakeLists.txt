@@ -54,3 +54,25 @@ if(TARGET femdem)
   set_tests_properties(bridge_parametric_claims PROPERTIES
     LABELS paper FIXTURES_REQUIRED bridge_parametric_results)
 endif()
+
+# Identifiability of E and rho from the bridge displacements (issue 6, NOTES item 5): the driver
+# in quick mode (the three static readings, about 70 solver runs and 6 small Ceres problems,
+# 20-40 s), then its claims (reproduce/checks/bridge_identifiability_claims.py: G1-G5 about the
+# paper's setting, V1-V4 verification of the experiment). T1, NOTES item 5's expectation that
+# the authors' top load separates E and rho, is an expected finding (it does not:
+# docs/bridge_identifiability.md): the check fails if it disappears or a new one appears.
+if(TARGET femdem)
+  add_test(NAME bridge_identifiability_quick
+           COMMAND ${FEMDEM_PYTHON} ${PROJECT_SOURCE_DIR}/reproduce/drivers/bridge_identifiability.py
+                   --mode quick --femdem $<TARGET_FILE:femdem>
+                   --results ${CMAKE_CURRENT_BINARY_DIR}/bridge_identifiability/results.json
+                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/bridge_identifiability/work)
+  set_tests_properties(bridge_identifiability_quick PROPERTIES
+    LABELS paper TIMEOUT 300 FIXTURES_SETUP bridge_identifiability_results)
+  add_test(NAME bridge_identifiability_claims
+           COMMAND ${FEMDEM_PYTHON} ${PROJECT_SOURCE_DIR}/reproduce/checks/bridge_identifiability_claims.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/bridge_identifiability/results.json
+                   --expect-findings T1)
+  set_tests_properties(bridge_identifiability_claims PROPERTIES
+    LABELS paper FIXTURES_REQUIRED bridge_identifiability_results)
+endif()
