@@ -40,9 +40,17 @@ Verification of the experiment itself:
  V4 Ceres' linearised standard error of E (2 par.) agrees with the exact least-squares profile
     of the landscape (half width of Delta chi^2 <= 1) within 10 % (the profile includes the
     curvature of d(E) that the linearisation drops).
-Snapshot readings (present only in full mode):
- S1 the snapshot does not separate E and rho either: |corr(E, rho)| >= 0.95 (3 par.), since at
-    leading order its amplitude and phase depend on rho / E alone (M ~ rho, K ~ E).
+Snapshot readings (present only in full mode; CTest runs quick mode, so run this script on
+reproduce/output/results/bridge_identifiability.json after a full run):
+ S1 the snapshot keeps E and rho strongly correlated: |corr(E, rho)| >= 0.95 (3 par.), since
+    its amplitude and its phase depend on nearly the same combination (M ~ rho, K ~ E^-k).
+ S2 with the authors' top load the snapshot does separate them: se(E) (2 par.) of
+    authors_snapshot at most half that of authors_static (the phase fixes rho / E^k, the
+    amplitude of the rho-independent top-load response fixes E^k; statically both responses
+    have one shape, T1).
+ S3 the paper's Table 3 errors (E 2.34 %, nu 4 %, rho 2.52 %, derived from Table 3) lie within
+    2 standard errors (95 %, two-sided) of the authors' setting (authors_snapshot, 3 par.): a
+    single noisy run's error is of the order of its standard error.
 
 Exit 0 if the file could be read (failing claims are findings), 1 with --strict when a claim
 fails or with --expect-findings when the failing claims are not exactly those listed, 2 when
@@ -64,6 +72,8 @@ TOL_INTERP_SIGMA = 0.05   # V2
 TOL_FORWARD = 1e-12       # V3
 TOL_PROFILE = 0.10        # V4
 N_DATA = 78
+# |Optimal - Real| / Real of Table 3 (reference_data/bravo2023_table3.csv, table3.error.*).
+TABLE3_ERROR_PCT = {"E": 2.34375, "nu": 4.0, "rho": 2.52}
 
 
 def check(v: dict) -> list[tuple[str, bool, str]]:
@@ -116,8 +126,19 @@ def check(v: dict) -> list[tuple[str, bool, str]]:
     snaps = [s for s in ("paper_snapshot", "authors_snapshot") if f"ident.{s}.ceres3.corr.E_rho" in v]
     if snaps:
         rs = {s: v[f"ident.{s}.ceres3.corr.E_rho"] for s in snaps}
-        res.append(("S1 snapshot: E and rho still nearly inseparable", all(abs(x) >= R_INSEPARABLE for x in rs.values()),
+        res.append(("S1 snapshot: E and rho still strongly correlated",
+                    all(abs(x) >= R_INSEPARABLE for x in rs.values()),
                     ", ".join(f"{s}: {x:+.4f}" for s, x in rs.items())))
+    if "ident.authors_snapshot.ceres2.se_rel_pct.E" in v:
+        a, b = v["ident.authors_static.ceres2.se_rel_pct.E"], v["ident.authors_snapshot.ceres2.se_rel_pct.E"]
+        res.append(("S2 snapshot + top load separates E and rho", b <= 0.5 * a,
+                    f"se(E) 2 par.: {a:.2f} % static, {b:.2f} % snapshot (authors' supports and load); "
+                    f"paper supports: {v['ident.paper_static.ceres2.se_rel_pct.E']:.2f} % static, "
+                    f"{v.get('ident.paper_snapshot.ceres2.se_rel_pct.E', float('nan')):.2f} % snapshot"))
+        se = {k: v[f"ident.authors_snapshot.ceres3.se_rel_pct.{k}"] for k in TABLE3_ERROR_PCT}
+        res.append(("S3 Table 3 errors within 2 se of the authors' setting",
+                    all(TABLE3_ERROR_PCT[k] <= 2 * se[k] for k in se),
+                    ", ".join(f"{k}: {TABLE3_ERROR_PCT[k]:.2f} % vs se {se[k]:.2f} %" for k in se)))
     return res
 
 
