@@ -225,7 +225,7 @@ def snapshot_landscape(run: Runner, model: str, tag: str, n: int) -> dict:
 
 
 def identify(femdem: str, work: str, tag: str, model: str, options: dict, sigma: float,
-             names: tuple, jobs: int) -> dict:
+             names: tuple) -> dict:
     """Ceres' covariance at the true point of noise-free data (`femdem identify`)."""
     problem = {
         "format": "femdem-identification", "version": 1,
@@ -238,7 +238,7 @@ def identify(femdem: str, work: str, tag: str, model: str, options: dict, sigma:
         "ga": {"population_size": 2, "max_generations": 0, "seed": 1,
                "initial_population": [[TRUE[k] for k in names]] * 2},
         "refinement": {"method": "central", "relative_step": 1e-4},
-        "threads": jobs,
+        "threads": 1,  # one GA evaluation; Ceres' runs are sequential anyway
     }
     path = os.path.join(work, f"identify_{tag}.json")
     out = os.path.join(work, f"identify_{tag}")
@@ -386,11 +386,13 @@ def main() -> int:
         values[f"ident.{r}.paper_optimum.misfit_over_noise"] = ia.l1(d_ex, land["d_paper_opt"]) / noise
         values[f"ident.{r}.paper_optimum_with_nu.misfit_over_noise"] = ia.l1(d_ex, land["d_paper_opt_nu"]) / noise
 
-        summ = identify(args.femdem, work, r, model if analysis == "static" else static_models[variant],
-                        options, sigma, NAMES, args.jobs)
+        # Ceres evaluates its Jacobians one run after another: the two problems run side by side.
+        id_model = model if analysis == "static" else static_models[variant]
+        with cf.ThreadPoolExecutor(max_workers=min(2, args.jobs)) as ex:
+            f3 = ex.submit(identify, args.femdem, work, r, id_model, options, sigma, NAMES)
+            f2 = ex.submit(identify, args.femdem, work, r + "_E_rho", id_model, options, sigma, ("E", "rho"))
+            summ, summ2 = f3.result(), f2.result()
         values.update(uncertainty_values(f"ident.{r}.ceres3", summ, NAMES))
-        summ2 = identify(args.femdem, work, r + "_E_rho", model if analysis == "static" else static_models[variant],
-                         options, sigma, ("E", "rho"), args.jobs)
         values.update(uncertainty_values(f"ident.{r}.ceres2", summ2, ("E", "rho")))
         # The forward model (identify's noise-free synthetic data, with the snapshot option for
         # the snapshot readings) and `femdem run` on the built model must give the same data.

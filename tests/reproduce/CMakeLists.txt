@@ -2,7 +2,8 @@
 # (unittest) run by /usr/bin/python3, Debian's interpreter with matplotlib and numpy, registered
 # as plain CTest tests: no compiled code is involved.
 #   label unit        the manifest covers the paper (a), the reference data are well formed (b),
-#                     the report generator runs on a temporary directory (c), checks, plotting
+#                     the report generator runs on a temporary directory (c), checks, plotting,
+#                     the identifiability numerics (weighted median, interpolation, profile)
 #   label paper-full  the outputs of the last `make reproduce` (full mode) against the published
 #                     values; skipped (exit 77) when there is no current full run, so `make test`
 #                     never needs a prior reproduce. Run it with `ctest -L paper-full` after
@@ -11,7 +12,7 @@ if(NOT DEFINED FEMDEM_PYTHON)
   set(FEMDEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib and numpy")
 endif()
 
-foreach(t manifest reference_data compare report plotting)
+foreach(t manifest reference_data compare report plotting identifiability)
   add_test(NAME reproduce_${t}
            COMMAND ${FEMDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py)
   set_tests_properties(reproduce_${t} PROPERTIES
