@@ -8,6 +8,7 @@
 #   identification/ genetic algorithm, Ceres refinement, parallel evaluation
 #   io/             CSV and VTK writers, atomic files
 #   builders/       generators of the paper's structures (wall, bridge, vault)
+#   vault/          the buried vault study: Table 5 conditions, Eq. 4, identification
 #   cli/            the `femdem` command
 add_library(femdem_solver STATIC)
 add_library(femdem::solver ALIAS femdem_solver)
@@ -16,7 +17,7 @@ target_link_libraries(femdem_solver
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Ceres::ceres Threads::Threads
   PRIVATE femdem::warnings)
 
-foreach(stage core geometry model mesh mechanics analysis identification io builders)
+foreach(stage core geometry model mesh mechanics analysis identification io builders vault)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

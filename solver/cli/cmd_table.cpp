@@ -8,6 +8,7 @@ int cmd_check(const Args& args);
 int cmd_identify(const Args& args);
 int cmd_build(const Args& args);
 int cmd_run(const Args& args);
+int cmd_vault(const Args& args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -16,6 +17,7 @@ const std::vector<Command>& commands() {
       {"run", "run a model's static or dynamic analysis, write CSV/VTK results", cmd_run},
       {"identify", "identify model parameters (GA + Ceres refinement)", cmd_identify},
       {"build", "write the model file of the paper's wall, bridge or vault", cmd_build},
+      {"vault", "the buried vault study: Table 5 conditions, Section 4.2 identification", cmd_vault},
   };
   return table;
 }

@@ -1,0 +1,64 @@
+// Benchmarks of the vault study (solver/vault/).
+//
+//  VaultCondition/<i>: one condition evaluation (vault_conditions.h, steps 1-6: build the model,
+//    mesh it, run it, verdicts) for Table 5 row i with Table 6's optimum and the study's default
+//    settings (2 triangles per block, 0.1 s ramp + 0.1 s hold, automatic step). Target (issue 7):
+//    median <= 50 ms. Counters: steps and time step of the run, E_c and sigma_mx.
+//  VaultConditionCollapse: row 1 with dry joints (c = f_t = 0), which collapses: shows what the
+//    early exit at E_c >= 100 J saves.
+//  VaultIndividual: one GA individual = the six conditions and Eq. 4.
+// CPU time is the figure to read on a loaded machine (the real time includes waiting for a core).
+// Run with --benchmark_repetitions=5 and read the medians (scripts/run_benchmarks.sh).
+#include <benchmark/benchmark.h>
+
+#include "vault/vault_conditions.h"
+#include "vault/vault_identification.h"
+
+namespace {
+
+using namespace femdem::vault;
+
+void VaultCondition(benchmark::State& state) {
+  const VaultRunSettings s = default_run_settings();
+  const auto rows = table5_conditions(Table5Reading::Adopted);
+  const femdem::vault::VaultCondition c = rows[static_cast<std::size_t>(state.range(0)) - 1];
+  ConditionOutcome o;
+  for (auto _ : state) {
+    o = evaluate_condition(c, table6_optimum(), s);
+    benchmark::DoNotOptimize(o.out);
+  }
+  state.counters["steps"] = o.steps;
+  state.counters["dt_us"] = o.time_step * 1e6;
+  state.counters["E_c_J"] = o.kinetic_energy;
+  state.counters["sigma_mx_MPa"] = o.sigma_mx / 1e6;
+}
+BENCHMARK(VaultCondition)->DenseRange(1, 6)->Unit(benchmark::kMillisecond);
+
+void VaultConditionCollapse(benchmark::State& state) {
+  VaultRunSettings s = default_run_settings();
+  s.ft = 0.0;
+  if (state.range(0) == 0) s.collapse_energy = 0.0;  // no early exit
+  VaultParameters p = table6_optimum();
+  p.c = 0.0;
+  const femdem::vault::VaultCondition c = table5_conditions(Table5Reading::Adopted)[0];
+  ConditionOutcome o;
+  for (auto _ : state) {
+    o = evaluate_condition(c, p, s);
+    benchmark::DoNotOptimize(o.out);
+  }
+  state.counters["early_exit"] = o.early_exit ? 1 : 0;
+  state.counters["end_time_s"] = o.end_time;
+}
+BENCHMARK(VaultConditionCollapse)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
+void VaultIndividual(benchmark::State& state) {
+  const VaultRunSettings s = default_run_settings();
+  const auto rows = table5_conditions(Table5Reading::Adopted);
+  const std::vector<double> x = parameters_to_ga(table6_optimum());
+  for (auto _ : state) benchmark::DoNotOptimize(vault_fitness(x, rows, s));
+}
+BENCHMARK(VaultIndividual)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,220 @@
+// The vault condition evaluator (vault_conditions.h): Table 5, one explicit run per condition,
+// the Figure 10 verdicts and Eq. 4.
+#include "vault/vault_conditions.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "analysis/explicit_dynamics.h"
+#include "analysis/simulation.h"
+#include "core/stress_measures.h"
+#include "identification/objectives.h"
+#include "io/output_frame.h"
+#include "mesh/mesh.h"
+#include "model/model_reader.h"
+
+namespace femdem::vault {
+
+std::vector<VaultCondition> table5_conditions(Table5Reading reading) {
+  // Table 5 as printed: i, SF, h_e [m], type, fulfil.
+  std::vector<VaultCondition> rows = {
+      {1, 1.00, 0.33, 0, 0}, {2, 3.75, 2.00, 1, 0}, {3, 3.80, 2.00, 1, 1},
+      {4, 1.85, 6.81, 0, 1}, {5, 1.88, 6.81, 0, 0}, {6, 1.00, 12.06, 0, 0},
+  };
+  if (reading != Table5Reading::AsPrinted) {  // errata E01: rows 4-5 "a similar situation" to 2-3
+    rows[3].fulfil = 0;
+    rows[4].fulfil = 1;
+  }
+  if (reading == Table5Reading::Text) rows[5].fulfil = 1;  // errata E02: "must be unstable fulfil = 1"
+  return rows;
+}
+
+const char* to_string(Table5Reading r) {
+  switch (r) {
+    case Table5Reading::Text: return "text";
+    case Table5Reading::AsPrinted: return "as_printed";
+    case Table5Reading::Adopted: return "adopted";
+  }
+  return "?";
+}
+
+VaultParameters table6_optimum(bool penalties_in_mn) {
+  VaultParameters p;  // the defaults are Table 6's optimum in GN/m
+  if (penalties_in_mn) {
+    p.pn = 54.68e6;
+    p.pt = 39.45e6;
+    p.pf = 9.75e6;
+  }
+  return p;
+}
+
+const char* to_string(StressMeasure m) {
+  switch (m) {
+    case StressMeasure::MaxCompressive: return "max_compressive";
+    case StressMeasure::VonMises: return "von_mises";
+    case StressMeasure::Tresca: return "tresca";
+  }
+  return "?";
+}
+
+VaultRunSettings default_run_settings() {
+  VaultRunSettings s;
+  s.vault.duration = s.duration;
+  s.vault.load_ramp_time = s.load_ramp_time;
+  s.vault.mass_damping = s.mass_damping;
+  s.vault.time_step = s.time_step;
+  s.vault.geometry.mesh = builders::VaultGeometryOptions::Mesh::Minimal;
+  return s;
+}
+
+double block_stress_measure(StressMeasure m, const std::array<double, 3>& s, double szz) {
+  const StressMeasures sm = stress_measures(s, szz);
+  switch (m) {
+    case StressMeasure::MaxCompressive: return -std::min({sm.s1, sm.s2, szz});
+    case StressMeasure::VonMises: return sm.von_mises;
+    case StressMeasure::Tresca: return sm.tresca;
+  }
+  return 0.0;
+}
+
+namespace {
+
+// Largest stress measure over the triangles of the assembler's state at u, and its triangle.
+std::pair<double, int> largest_block_stress(const Simulation& sim, const Eigen::VectorXd& u, StressMeasure m) {
+  OutputFrame frame;
+  sim.assembler.fill_frame(u, frame);
+  std::pair<double, int> mx{0.0, -1};
+  for (int t = 0; t < sim.mesh.num_triangles(); ++t) {
+    const double s = block_stress_measure(m, frame.stress[t], frame.szz(t));
+    if (s > mx.first) mx = {s, t};
+  }
+  return mx;
+}
+
+Vec2 centroid(const Mesh& mesh, int t) {
+  const auto& n = mesh.triangles[static_cast<std::size_t>(t)];
+  return (mesh.nodes[n[0]] + mesh.nodes[n[1]] + mesh.nodes[n[2]]) / 3.0;
+}
+
+double kinetic_energy(const std::vector<double>& nodal_mass, const Eigen::VectorXd& v) {
+  double k = 0.0;
+  for (Eigen::Index d = 0; d < v.size(); ++d) k += 0.5 * nodal_mass[static_cast<std::size_t>(d / 2)] * v[d] * v[d];
+  return k;
+}
+
+}  // namespace
+
+Model build_condition_model(const VaultCondition& condition, const VaultParameters& params,
+                            const VaultRunSettings& settings) {
+  builders::VaultOptions o = settings.vault;
+  o.sf = condition.sf;
+  o.he = condition.he;
+  o.pn = params.pn;
+  o.pt = params.pt;
+  o.pf = params.pf;
+  o.mu = params.mu;
+  o.c = params.c;
+  o.Gf = params.Gf;
+  o.ft = settings.ft;  // unset: f_t = c
+  o.analysis = builders::VaultOptions::Analysis::Dynamic;
+  o.duration = settings.duration;
+  o.load_ramp_time = settings.load_ramp_time;
+  o.mass_damping = settings.mass_damping;
+  o.time_step = settings.time_step;
+  o.output_interval = settings.sample_interval;
+  o.vtk = false;
+  Model m = read_model_json(builders::build_vault_model(o, "vault condition"), "vault condition");
+  m.analysis.dynamics.safety_factor = settings.safety_factor;
+  return m;
+}
+
+double condition_out(const VaultCondition& c, double kinetic_energy, double sigma_mx, const VaultRunSettings& s) {
+  const bool unstable = kinetic_energy >= s.stable_energy;
+  const bool cracked = sigma_mx >= s.sigma_u;
+  if (s.out_rule == OutRule::Literal) {  // the printed rules only (errata E15, other reading)
+    if (c.type == 0) return unstable ? kinetic_energy * s.out_scale : 0.0;
+    return cracked ? 0.0 : (s.sigma_u - sigma_mx) * s.out_scale;
+  }
+  const int observed = c.type == 0 ? (unstable ? 1 : 0) : (cracked ? 1 : 0);
+  if (observed == c.fulfil) return 0.0;
+  if (c.type == 0) return (c.fulfil == 0 ? kinetic_energy : s.stable_energy - kinetic_energy) * s.out_scale;
+  return std::abs(s.sigma_u - sigma_mx) * s.out_scale;
+}
+
+ConditionOutcome evaluate_condition(const VaultCondition& condition, const VaultParameters& params,
+                                    const VaultRunSettings& settings) {
+  const auto start = std::chrono::steady_clock::now();
+  ConditionOutcome out;
+  out.condition = condition;
+  Simulation sim(build_condition_model(condition, params, settings));
+  out.triangles = sim.mesh.num_triangles();
+  const int ndof = 2 * sim.mesh.num_nodes();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(ndof), v = Eigen::VectorXd::Zero(ndof);
+
+  // Time step first, so that the samples can be counted in steps.
+  DynamicSettings ds = sim.model.analysis.dynamics;
+  if (!(ds.time_step > 0)) {
+    ExplicitSolver probe(sim.model, sim.mesh, sim.assembler, sim.dofs, sim.loads, ds);
+    ds.time_step = ds.safety_factor * probe.critical_time_step(u);
+  }
+  ExplicitSolver solver(sim.model, sim.mesh, sim.assembler, sim.dofs, sim.loads, ds);
+  const std::vector<double>& mass = sim.assembler.nodal_mass();
+
+  bool crack_seen = false;
+  double final_stress = 0.0;
+  int final_triangle = -1, max_triangle = -1;
+  DynamicObserver obs;
+  obs.energy_interval = std::max(1, static_cast<int>(std::lround(settings.sample_interval / ds.time_step)));
+  obs.on_output = [&](double, int, const Eigen::VectorXd& uu, const Eigen::VectorXd&) {
+    const std::pair<double, int> s = largest_block_stress(sim, uu, settings.stress_measure);
+    final_stress = s.first;
+    final_triangle = s.second;
+    if (s.first > out.sigma_mx) {
+      out.sigma_mx = s.first;
+      max_triangle = s.second;
+    }
+    crack_seen = crack_seen || out.sigma_mx >= settings.sigma_u;
+  };
+  obs.on_energy = [&](const EnergyRecord& e) {
+    out.max_kinetic_energy = std::max(out.max_kinetic_energy, e.kinetic);
+    if (condition.type == 0 && settings.collapse_energy > 0 && e.kinetic >= settings.collapse_energy) return false;
+    if (condition.type == 1 && settings.early_exit_on_crack && settings.stress_max_over_run && crack_seen) return false;
+    return true;
+  };
+  const DynamicResult d = solver.run(u, v, obs);
+  out.early_exit = d.stopped_by_observer;
+  out.diverged = d.diverged;
+  out.end_time = d.time;
+  out.steps = d.steps;
+  out.time_step = d.time_step;
+  out.broken_joints = sim.assembler.num_broken_joints();
+
+  out.kinetic_energy = d.diverged ? INFINITY : kinetic_energy(mass, v);
+  out.max_kinetic_energy = std::max(out.max_kinetic_energy, out.kinetic_energy);
+  if (out.early_exit) out.kinetic_energy = std::max(out.kinetic_energy, settings.collapse_energy);
+  if (!settings.stress_max_over_run) {
+    out.sigma_mx = final_stress;
+    max_triangle = final_triangle;
+  }
+  if (max_triangle >= 0) out.sigma_mx_at = centroid(sim.mesh, max_triangle);
+  if (d.diverged) out.sigma_mx = INFINITY;
+  out.stable = out.kinetic_energy < settings.stable_energy;
+  out.cracked = out.sigma_mx >= settings.sigma_u;
+  out.observed_fulfil = condition.type == 0 ? (out.stable ? 0 : 1) : (out.cracked ? 1 : 0);
+  out.met = out.observed_fulfil == condition.fulfil;
+  // A diverged run is a collapse: its penalty is that of a run stopped at the collapse energy.
+  const double ke = std::isfinite(out.kinetic_energy) ? out.kinetic_energy : settings.collapse_energy;
+  const double sg = std::isfinite(out.sigma_mx) ? out.sigma_mx : 2.0 * settings.sigma_u;
+  out.out = condition_out(condition, ke, sg, settings);
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+double vault_objective(const std::vector<ConditionOutcome>& outcomes) {
+  std::vector<double> outs;
+  for (const ConditionOutcome& o : outcomes) outs.push_back(o.out);
+  return identification::log_sum_outputs(outs);  // Eq. 4
+}
+
+}  // namespace femdem::vault

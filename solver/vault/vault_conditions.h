@@ -1,0 +1,150 @@
+// The condition evaluator of the buried ogival vault (Bravo & Perez-Aparicio 2023, Section 4.1,
+// Table 5, Figure 10, Eq. 4): one dynamic FemDem run per condition (SF, h_e), its kinetic-energy
+// and stress verdicts, the penalty out_i and the objective f_v = ln(sum_i out_i + 1e-16).
+//
+// One condition, step by step (the same steps drive Figure 10: vault_condition.flow.json):
+//   1. Model: `femdem build vault` with the trial interface parameters {p_n, p_t, mu, c, p_f,
+//      G_f}, embankment h_e and load multiplier SF on q_v and q_h of Eq. 3 (errata E17: the
+//      self-weight is not scaled).
+//   2. Run: explicit dynamics from rest; gravity and soil loads ramped linearly from 0 to full
+//      over `load_ramp_time`, then held to `duration` (errata A07). Optional mass-proportional
+//      damping alpha [1/s] (none in the paper).
+//   3. Observe, every `sample_interval`: the total kinetic energy of the blocks E_c [J] (2D model
+//      per metre of vault, errata A09) and the largest block stress sigma_mx [Pa] over all
+//      triangles and samples so far (measure: errata A11).
+//   4. Early exit when the verdict can no longer change: E_c >= `collapse_energy` (a collapse;
+//      the vault cannot come back to rest below 10 J within the run) for a stability condition,
+//      sigma_mx >= sigma_u for a crushing condition (the maximum only grows).
+//   5. Verdict: type 0: unstable if E_c (at the end, or at the exit) >= 10 J; type 1: cracked if
+//      sigma_mx >= sigma_u = 10 MPa (Table 4). observed_fulfil = 1 for unstable / cracked.
+//   6. Penalty out_i >= 0 (errata E15, adopted completion of the printed rules):
+//        observed == required                      -> 0
+//        type 0, required stable, found unstable   -> E_c 1e-11
+//        type 0, required unstable, found stable   -> (10 J - E_c) 1e-11
+//        type 1, required cracked, found intact    -> (sigma_u - sigma_mx) [Pa] 1e-11
+//        type 1, required intact, found cracked    -> (sigma_mx - sigma_u) [Pa] 1e-11
+//      The literal reading (E15=literal) applies the printed rules only: type 0 -> E_c 1e-11 when
+//      unstable, else 0; type 1 -> 0 when cracked, else (sigma_u - sigma_mx) 1e-11.
+//   f_v = ln(sum_i out_i + 1e-16) (Eq. 4, natural log: errata E11); all conditions met -> ln 1e-16.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "builders/vault_builder.h"
+#include "model/model.h"
+
+namespace femdem::vault {
+
+// One row of Table 5.
+struct VaultCondition {
+  int index = 0;      // i (1-based)
+  double sf = 1.0;    // safety factor: multiplier of q_v and q_h
+  double he = 0.0;    // embankment height h_e [m]
+  int type = 0;       // 0: stability (kinetic energy), 1: crushing (stress)
+  int fulfil = 0;     // required: 1 = failure (unstable / cracked), 0 = intact
+};
+
+// Rows 4-6 of Table 5 in the two readings of errata E01/E02 (NOTES items 1-2).
+enum class Table5Reading {
+  Text,       // rows 4-5 swapped (SF 1.85 stable, 1.88 unstable, as "a similar situation" to rows
+              // 2-3 says), row 6 unstable ("the arch must be unstable fulfil = 1")
+  AsPrinted,  // the flags as printed: row 4 unstable, row 5 stable, row 6 stable
+  Adopted,    // the package's default (errata E01 swapped, E02 as printed: row 6 stable)
+};
+std::vector<VaultCondition> table5_conditions(Table5Reading reading);
+const char* to_string(Table5Reading r);
+
+// The six identified parameters of Table 6, in SI units.
+struct VaultParameters {
+  double pn = 54.68e9;  // normal contact penalty [N/m^3] (Table 6: 54.68, read as GN/m: errata E03)
+  double pt = 39.45e9;  // tangential penalty [N/m^3]
+  double mu = 0.43;     // friction coefficient [-]
+  double c = 11.57e6;   // cohesion [Pa] (Table 6 in MPa: errata E06)
+  double pf = 9.75e9;   // fracture (bond) penalty [N/m^3]
+  double Gf = 1.36;     // fracture energy [J/m^2]
+};
+// Table 6's optimum with the penalties read in GN/m (default) or in the printed MN/m.
+VaultParameters table6_optimum(bool penalties_in_mn = false);
+
+enum class StressMeasure {
+  MaxCompressive,  // largest compressive principal stress magnitude -min(s1, s2, szz) (A11 default)
+  VonMises,        // von Mises equivalent stress (with szz)
+  Tresca,          // max - min principal stress (with szz)
+};
+const char* to_string(StressMeasure m);
+
+enum class OutRule { Adopted, Literal };  // errata E15
+
+// Everything of a condition run that the paper does not give (errata A07, A09, A11, E15).
+struct VaultRunSettings {
+  builders::VaultOptions vault;          // geometry, mesh, stone, Eq. 3 data (interface params and
+                                         // sf/he are overwritten per condition and trial)
+  double duration = 0.2;                 // [s] simulated time per condition (ramp + hold)
+  double load_ramp_time = 0.1;           // [s] linear ramp of gravity and soil loads (about 6
+                                         //     periods of the vault's lowest mode, 0.016 s)
+  double mass_damping = 0.0;             // [1/s] mass-proportional damping alpha
+  double time_step = 0.0;                // [s] 0 = automatic (safety_factor x estimated critical step)
+  double safety_factor = 0.5;            // fraction of the critical step when automatic
+  double sample_interval = 0.01;         // [s] between kinetic-energy / stress samples
+  StressMeasure stress_measure = StressMeasure::MaxCompressive;
+  bool stress_max_over_run = true;       // sigma_mx: max over all samples (false: final state only)
+  double stable_energy = 10.0;           // [J] E_c below this: stable (Section 4.1)
+  double sigma_u = 10e6;                 // [Pa] compressive strength (Table 4)
+  double collapse_energy = 100.0;        // [J] early exit of a stability run (0: never): 10 x the
+                                         //     stability threshold
+  bool early_exit_on_crack = true;       // early exit of a crushing run once sigma_mx >= sigma_u
+  double out_scale = 1e-11;              // Section 4.1: out = E_c 1e-11, stress difference likewise
+  OutRule out_rule = OutRule::Adopted;
+  // When set, the joint tensile strength f_t [Pa]; unset: f_t = c (the builder's default).
+  std::optional<double> ft;
+};
+
+// The study's defaults (docs/vault_study.md): the fields above, with the builder's run options
+// (duration, ramp, damping, time step) set to the same values and the study's mesh: each block
+// in 2 triangles (`--mesh minimal`; the paper's 16 blocks, no internal mesh given).
+VaultRunSettings default_run_settings();
+
+// What one condition run gives.
+struct ConditionOutcome {
+  VaultCondition condition;
+  double kinetic_energy = 0.0;      // E_c at the end of the run (or at the early exit) [J]
+  double max_kinetic_energy = 0.0;  // over the samples [J]
+  double sigma_mx = 0.0;            // [Pa], per settings.stress_measure / stress_max_over_run
+  Vec2 sigma_mx_at = Vec2::Zero();  // centroid of the triangle where sigma_mx occurs (reference) [m]
+  bool stable = true;               // E_c < stable_energy
+  bool cracked = false;             // sigma_mx >= sigma_u
+  int observed_fulfil = 0;          // type 0: !stable, type 1: cracked
+  bool met = false;                 // observed_fulfil == condition.fulfil
+  double out = 0.0;                 // out_i >= 0 (step 6 above)
+  bool early_exit = false;
+  bool diverged = false;            // non-finite state (counted as a collapse)
+  double end_time = 0.0;            // [s] simulated
+  int steps = 0;
+  double time_step = 0.0;           // [s]
+  double wall_seconds = 0.0;
+  int broken_joints = 0;
+  int triangles = 0;
+};
+
+// Steps 1-6 for one condition. Throws femdem::InputError / std::invalid_argument for inconsistent
+// settings (a builder or model-reader error).
+ConditionOutcome evaluate_condition(const VaultCondition& condition, const VaultParameters& params,
+                                    const VaultRunSettings& settings);
+
+// The scalar stress of one triangle: stress {sxx, syy, sxy} and szz [Pa] -> measure [Pa].
+double block_stress_measure(StressMeasure m, const std::array<double, 3>& stress, double szz);
+
+// Step 6 alone, from a run's observations.
+double condition_out(const VaultCondition& condition, double kinetic_energy, double sigma_mx,
+                     const VaultRunSettings& settings);
+
+// Eq. 4 over the outcomes: ln(sum out_i + 1e-16).
+double vault_objective(const std::vector<ConditionOutcome>& outcomes);
+
+// Step 1 alone: the model of one condition with the trial parameters (not run).
+Model build_condition_model(const VaultCondition& condition, const VaultParameters& params,
+                            const VaultRunSettings& settings);
+
+}  // namespace femdem::vault

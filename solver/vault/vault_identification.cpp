@@ -1,0 +1,85 @@
+// The vault identification (vault_identification.h): GA over Table 6's box on Eq. 4.
+#include "vault/vault_identification.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "identification/objectives.h"
+
+namespace femdem::vault {
+
+const std::vector<std::string>& vault_parameter_names() {
+  static const std::vector<std::string> names = {"p_n", "p_t", "mu", "c", "p_f", "G_f"};
+  return names;
+}
+
+const std::vector<std::string>& vault_parameter_units() {
+  static const std::vector<std::string> units = {"GN/m3", "GN/m3", "-", "MPa", "GN/m3", "N/m"};
+  return units;
+}
+
+identification::Bounds table6_bounds() {
+  identification::Bounds b;
+  b.lower = {11.93, 1.19, 0.0, 1.0, 1.0, 1.0};      // Table 6, "Min."
+  b.upper = {596.3, 59.7, 2.5, 1e4, 1e4, 20.0};     // Table 6, "Max."
+  return b;
+}
+
+VaultParameters parameters_from_ga(const std::vector<double>& x, bool penalties_in_mn) {
+  const double p = penalties_in_mn ? 1e6 : 1e9;
+  VaultParameters v;
+  v.pn = x[0] * p;
+  v.pt = x[1] * p;
+  v.mu = x[2];
+  v.c = x[3] * 1e6;
+  v.pf = x[4] * p;
+  v.Gf = x[5];
+  return v;
+}
+
+std::vector<double> parameters_to_ga(const VaultParameters& v, bool penalties_in_mn) {
+  const double p = penalties_in_mn ? 1e6 : 1e9;
+  return {v.pn / p, v.pt / p, v.mu, v.c / 1e6, v.pf / p, v.Gf};
+}
+
+double vault_fitness(const std::vector<double>& x, const std::vector<VaultCondition>& conditions,
+                     const VaultRunSettings& settings, bool penalties_in_mn) {
+  const VaultParameters p = parameters_from_ga(x, penalties_in_mn);
+  std::vector<ConditionOutcome> outcomes;
+  for (const VaultCondition& c : conditions) outcomes.push_back(evaluate_condition(c, p, settings));
+  return vault_objective(outcomes);
+}
+
+VaultIdentificationResult identify_vault(const std::vector<VaultCondition>& conditions,
+                                         const VaultRunSettings& settings, identification::GaOptions ga,
+                                         bool progress, bool penalties_in_mn) {
+  const double limit = std::log(identification::kObjectiveEpsilon);  // all conditions met (Eq. 4)
+  if (!std::isfinite(ga.fitness_limit)) ga.fitness_limit = limit;
+  const identification::Objective objective = identification::make_objective(
+      [conditions, settings, penalties_in_mn](const std::vector<double>& x) {
+        return vault_fitness(x, conditions, settings, penalties_in_mn);
+      });
+  identification::GenerationObserver observer;
+  if (progress)
+    observer = [](const identification::GenerationRecord& g) {
+      std::fprintf(stderr, "vault GA: generation %3d  best f_v %9.4f  mean %9.4f  evaluations %lld\n", g.generation,
+                   g.best_fitness, g.mean_fitness, static_cast<long long>(g.evaluations));
+    };
+  VaultIdentificationResult r;
+  r.penalties_in_mn = penalties_in_mn;
+  r.ga = identification::run_ga(objective, table6_bounds(), ga, observer);
+  r.best = parameters_from_ga(r.ga.best_x, penalties_in_mn);
+  for (const VaultCondition& c : conditions) r.best_outcomes.push_back(evaluate_condition(c, r.best, settings));
+  // Final-population members meeting every condition, best first (the population is not sorted).
+  std::vector<std::size_t> idx;
+  for (std::size_t k = 0; k < r.ga.final_population.size(); ++k)
+    if (r.ga.final_fitness[k] <= limit) idx.push_back(k);
+  for (std::size_t k : idx) {
+    bool dup = false;
+    for (const auto& s : r.satisfying) dup = dup || s == r.ga.final_population[k];
+    if (!dup) r.satisfying.push_back(r.ga.final_population[k]);
+  }
+  return r;
+}
+
+}  // namespace femdem::vault

@@ -1,0 +1,52 @@
+// The vault identification of Section 4.2 (Bravo & Perez-Aparicio 2023): the GA of
+// identification/genetic_algorithm.h over Table 6's bounds for {p_n, p_t, mu, c, p_f, G_f},
+// minimising Eq. 4 over the six Table 5 conditions (vault_conditions.h), stopping at the fitness
+// limit ln(1e-16) (all conditions met) or at the generation limit.
+//
+// Units of the GA variables: Table 6's printed numbers, with the penalties read as GN/m
+// (per unit interface area, GN/m^3; errata E03: the bounds are the bridge's penalties in GN/m,
+// 2 x 298.1 and 298.1 / 25) and c in MPa as printed (errata E06). The GA thus searches the
+// printed box [11.93, 596.3] x [1.19, 59.7] x [0, 2.5] x [1, 1e4] x [1, 1e4] x [1, 20]; the
+// conversion to SI happens in parameters_from_ga().
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "identification/genetic_algorithm.h"
+#include "vault/vault_conditions.h"
+
+namespace femdem::vault {
+
+constexpr int kVaultParameters = 6;
+// GA variable names and units, in Table 6's order.
+const std::vector<std::string>& vault_parameter_names();
+const std::vector<std::string>& vault_parameter_units();
+// Table 6's Min./Max. rows (GA units).
+identification::Bounds table6_bounds();
+// GA vector (Table 6 units) <-> SI parameters. penalties_in_mn: read the penalties as MN/m
+// (errata E03, other reading) instead of GN/m.
+VaultParameters parameters_from_ga(const std::vector<double>& x, bool penalties_in_mn = false);
+std::vector<double> parameters_to_ga(const VaultParameters& p, bool penalties_in_mn = false);
+
+// f_v of one parameter vector (GA units): the six runs and Eq. 4. Thread-safe.
+double vault_fitness(const std::vector<double>& x, const std::vector<VaultCondition>& conditions,
+                     const VaultRunSettings& settings, bool penalties_in_mn = false);
+
+struct VaultIdentificationResult {
+  identification::GaResult ga;
+  VaultParameters best;                     // SI
+  std::vector<ConditionOutcome> best_outcomes;  // the conditions re-run at the best point
+  // Every member of the final population that meets all conditions (GA units), best first.
+  std::vector<std::vector<double>> satisfying;
+  bool penalties_in_mn = false;
+};
+
+// Runs the GA (options: population, generations, seed, threads; the fitness limit is set to
+// ln(1e-16) unless the options give one), then re-evaluates the best point.
+VaultIdentificationResult identify_vault(const std::vector<VaultCondition>& conditions,
+                                         const VaultRunSettings& settings, identification::GaOptions ga,
+                                         bool progress, bool penalties_in_mn = false);
+
+}  // namespace femdem::vault

@@ -1,0 +1,167 @@
+// The condition evaluator on the built vault: the loads it applies (Eq. 3 times SF plus the
+// self-weight) against their closed-form resultant, quasi-static equilibrium at the end of the
+// ramp-and-hold run, the stress measures, the early exit on collapse, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/explicit_dynamics.h"
+#include "analysis/simulation.h"
+#include "builders/vault_geometry.h"
+#include "vault/vault_conditions.h"
+#include "vault/vault_identification.h"
+
+namespace femdem::vault {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(VaultStressMeasure, PrincipalStatesGiveTheTextbookValues) {
+  const double nu = 0.15;
+  // Uniaxial compression -5 MPa in plane strain: szz = nu sxx; largest compression 5 MPa;
+  // von Mises sqrt(((s1-s2)^2 + (s2-s3)^2 + (s3-s1)^2) / 2), Tresca max - min.
+  const std::array<double, 3> uni = {-5e6, 0.0, 0.0};
+  const double szz = nu * -5e6;
+  EXPECT_DOUBLE_EQ(block_stress_measure(StressMeasure::MaxCompressive, uni, szz), 5e6);
+  EXPECT_DOUBLE_EQ(block_stress_measure(StressMeasure::Tresca, uni, szz), 5e6);
+  const double vm = std::sqrt(0.5 * (25e12 + szz * szz + (szz + 5e6) * (szz + 5e6)));
+  EXPECT_NEAR(block_stress_measure(StressMeasure::VonMises, uni, szz), vm, 1e-9 * vm);  // round-off
+  // Pure shear tau: principal stresses +-tau, szz = 0 -> compression tau, Tresca 2 tau.
+  const std::array<double, 3> shear = {0.0, 0.0, 3e6};
+  EXPECT_NEAR(block_stress_measure(StressMeasure::MaxCompressive, shear, 0.0), 3e6, 1e-9 * 3e6);
+  EXPECT_NEAR(block_stress_measure(StressMeasure::Tresca, shear, 0.0), 6e6, 1e-9 * 6e6);
+  // Pure tension: no compression at all.
+  EXPECT_DOUBLE_EQ(block_stress_measure(StressMeasure::MaxCompressive, {2e6, 1e6, 0.0}, 0.0), 0.0);
+}
+
+// Closed-form resultant of Eq. 3's q_v on the extrados, per metre of vault:
+//   int q_v dx = h_e g gamma_e * (extrados width) + g gamma_f * (area between the extrados and y = H)
+// (q_v acts per unit horizontal projection; the extrados of the default reading stays below H).
+double eq3_vertical_resultant(const builders::VaultOptions& o) {
+  const builders::VaultGeometry g = builders::build_vault_geometry(o.geometry);
+  double width = 0.0, fill_area = 0.0;
+  for (const auto& b : g.structure.blocks)
+    for (const auto& [tag, edges] : b.edge_tags) {
+      if (tag != "extrados_left" && tag != "extrados_right") continue;
+      for (int e : edges) {
+        const Vec2 p = b.polygon[e], q = b.polygon[(e + 1) % b.polygon.size()];
+        const double dx = std::abs(q.x() - p.x());
+        width += dx;
+        fill_area += dx * (o.backfill_height - 0.5 * (p.y() + q.y()));  // trapezoid: exact for a straight edge
+      }
+    }
+  return o.he * o.gravity * o.gamma_e * width + o.gravity * o.gamma_f * fill_area;
+}
+
+TEST(VaultConditionRun, LoadsAreSelfWeightPlusSfTimesEq3AndTheRunEndsInEquilibrium) {
+  const VaultRunSettings s = default_run_settings();
+  const VaultCondition row2 = table5_conditions(Table5Reading::Adopted)[1];  // SF 3.75, h_e 2 m
+  Simulation sim(build_condition_model(row2, table6_optimum(), s));
+  builders::VaultOptions o = s.vault;
+  o.he = row2.he;
+
+  // (1) The applied loads at the end of the ramp: sum f_y = -(M g + SF int q_v dx), sum f_x = 0.
+  Eigen::VectorXd f;
+  sim.loads.evaluate(s.duration, 1.0, sim.dofs, f);
+  double mass = 0.0;
+  for (double m : sim.assembler.nodal_mass()) mass += m;
+  double fx = 0.0, fy = 0.0;
+  for (Eigen::Index d = 0; d < f.size(); d += 2) {
+    fx += f[d];
+    fy += f[d + 1];
+  }
+  const double expected = mass * o.gravity + row2.sf * eq3_vertical_resultant(o);
+  EXPECT_NEAR(-fy, expected, 1e-9 * expected);  // round-off of the edge-load quadrature
+  EXPECT_NEAR(fx, 0.0, 1e-9 * expected);        // q_h of both sides cancel (symmetry)
+  // Eq. 3 at the crown extrados (y = H = 8 m): q_v = h_e g gamma_e only; the lumped mass is the
+  // stone's: rho x area (16 blocks).
+  EXPECT_NEAR(builders::vault_vertical_soil_stress(o, 8.0), 2.0 * 9.81 * 1760, 1e-9);
+
+  // (2) After the ramp and hold, the supports carry the load: reaction = -(sum of the loads)
+  // within the inertia of the residual vibration, |sum m a| <= omega_1 sqrt(2 E_c M), with
+  // omega_1 = 2 pi / 0.0156 s the vault's lowest mode (measured: kinetic-energy minima every
+  // 0.0078 s after a sudden load), times 3 for the higher modes.
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * sim.mesh.num_nodes()), v = u;
+  DynamicSettings ds = sim.model.analysis.dynamics;
+  ExplicitSolver solver(sim.model, sim.mesh, sim.assembler, sim.dofs, sim.loads, ds);
+  const DynamicResult d = solver.run(u, v, DynamicObserver{});
+  ASSERT_FALSE(d.diverged) << d.message;
+  Eigen::VectorXd fint;
+  sim.assembler.internal_force(u, nullptr, fint, nullptr);
+  sim.loads.evaluate(d.time, 1.0, sim.dofs, f);
+  double ry = 0.0, ke = 0.0;
+  for (int dof : sim.dofs.prescribed_dofs())
+    if (dof % 2 == 1) ry += fint[dof] - f[dof];
+  for (Eigen::Index k = 0; k < v.size(); ++k) ke += 0.5 * sim.assembler.nodal_mass()[k / 2] * v[k] * v[k];
+  const double bound = 3.0 * (2.0 * kPi / 0.0156) * std::sqrt(2.0 * ke * mass);
+  // ry: the supports' force on the structure (f_int - f_ext at the fixed dofs), upwards.
+  EXPECT_NEAR(ry, expected, bound) << "kinetic energy " << ke << " J";
+  // Quasi-static: the load ramp leaves an out-of-balance below 1 % of the load (our criterion
+  // for a quasi-static application; measured 0.03 %).
+  EXPECT_LT(std::abs(ry - expected), 0.01 * expected);
+}
+
+TEST(VaultConditionRun, TableSixOptimumStandsAtRowOneAndIsDeterministic) {
+  const VaultRunSettings s = default_run_settings();
+  const VaultCondition row1 = table5_conditions(Table5Reading::Adopted)[0];
+  const ConditionOutcome a = evaluate_condition(row1, table6_optimum(), s);
+  const ConditionOutcome b = evaluate_condition(row1, table6_optimum(), s);
+  EXPECT_FALSE(a.early_exit);
+  EXPECT_NEAR(a.end_time, s.duration, a.time_step);  // ran to the end
+  EXPECT_TRUE(a.stable);                              // E_c < 10 J (paper: row 1 is stable)
+  EXPECT_EQ(a.out, 0.0);
+  EXPECT_EQ(a.triangles, 32);                         // 16 blocks x 2 triangles (minimal mesh)
+  // Same input, same bits.
+  EXPECT_EQ(a.kinetic_energy, b.kinetic_energy);
+  EXPECT_EQ(a.sigma_mx, b.sigma_mx);
+  EXPECT_EQ(a.steps, b.steps);
+}
+
+TEST(VaultConditionRun, DryJointsCollapseAtRowOneAndTheEarlyExitKeepsTheVerdict) {
+  // Without cohesion the lateral thrust of row 1 (h_e = 0.33 m) lifts the crown (zone I).
+  VaultRunSettings s = default_run_settings();
+  VaultParameters p = table6_optimum();
+  p.c = 0.0;
+  s.ft = 0.0;
+  const VaultCondition row1 = table5_conditions(Table5Reading::Adopted)[0];
+  const ConditionOutcome early = evaluate_condition(row1, p, s);
+  EXPECT_TRUE(early.early_exit);
+  EXPECT_LT(early.end_time, s.duration);
+  EXPECT_FALSE(early.stable);
+  EXPECT_GE(early.kinetic_energy, s.collapse_energy);
+  EXPECT_DOUBLE_EQ(early.out, early.kinetic_energy * 1e-11);  // required stable: out = E_c 1e-11
+  s.collapse_energy = 0.0;  // no early exit: the collapse goes on to the end of the run
+  const ConditionOutcome full = evaluate_condition(row1, p, s);
+  EXPECT_FALSE(full.early_exit);
+  EXPECT_FALSE(full.stable);
+  EXPECT_GT(full.kinetic_energy, early.kinetic_energy);
+  EXPECT_LT(early.steps, full.steps);
+}
+
+}  // namespace
+}  // namespace femdem::vault
+
+namespace femdem::vault {
+namespace {
+
+TEST(VaultIdentification, GaOverTableSixBoxReportsItsBestPointConsistently) {
+  // Two individuals, generation 0 only, on row 1: the GA's best value is Eq. 4 at its best point,
+  // the point lies in Table 6's box and the re-run of the best point gives the same outcome.
+  const VaultRunSettings s = default_run_settings();
+  const std::vector<VaultCondition> rows = {table5_conditions(Table5Reading::Adopted)[0]};
+  identification::GaOptions ga;
+  ga.population_sizes = {2};
+  ga.max_generations = 0;
+  ga.seed = 7;
+  ga.threads = 1;
+  const VaultIdentificationResult r = identify_vault(rows, s, ga, false);
+  ASSERT_EQ(r.ga.history.size(), 1u);
+  EXPECT_TRUE(table6_bounds().contains(r.ga.best_x));
+  EXPECT_EQ(r.ga.best_fitness, vault_fitness(r.ga.best_x, rows, s));  // deterministic re-run
+  ASSERT_EQ(r.best_outcomes.size(), 1u);
+  EXPECT_EQ(r.ga.best_fitness, vault_objective(r.best_outcomes));
+  EXPECT_EQ(r.best.pn, parameters_from_ga(r.ga.best_x).pn);
+}
+
+}  // namespace
+}  // namespace femdem::vault
