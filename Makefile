@@ -2,6 +2,7 @@
 #   make            build (Release)            make test          build + all CTest tests
 #   make reproduce  regenerate the paper       make reproduce-quick  reduced budgets (CI)
 #   make bench      benchmarks (medians)       make deps          install Debian packages
+#   make verification-report  measured accuracy of the verification tests
 #   make clean      remove build and outputs
 BUILD_DIR   ?= build
 BUILD_TYPE  ?= Release
@@ -10,7 +11,7 @@ JOBS        ?= $(shell nproc 2>/dev/null || echo 2)
 PYTHON      ?= /usr/bin/python3
 CTEST_ARGS  ?=
 
-.PHONY: all build deps configure test test-unit reproduce reproduce-quick bench clean
+.PHONY: all build deps configure test test-unit reproduce reproduce-quick bench verification-report clean
 
 all: build
 
@@ -41,6 +42,10 @@ reproduce-quick: build
 
 bench: build
 	@scripts/run_benchmarks.sh $(BUILD_DIR)
+
+# measured accuracy of every verification test beside its tolerance -> build/verification_report.md
+verification-report: build
+	$(PYTHON) scripts/verification_report.py --build-dir $(BUILD_DIR)
 
 clean:
 	rm -rf $(BUILD_DIR) reproduce/output

@@ -10,6 +10,7 @@ function(femdem_add_gtest)
   cmake_parse_arguments(T "" "NAME;LABEL" "SOURCES" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE femdem::solver femdem::warnings GTest::gtest GTest::gtest_main)
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # common/*.h
   target_compile_definitions(${T_NAME} PRIVATE
     FEMDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FEMDEM_BINARY_DIR="${PROJECT_BINARY_DIR}"
     FEMDEM_CLI="$<TARGET_FILE:femdem>")

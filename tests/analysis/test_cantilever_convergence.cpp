@@ -9,6 +9,7 @@
 
 #include "analysis/simulation.h"
 #include "model_builders.h"
+#include "common/verification_record.h"
 
 namespace femdem {
 namespace {
@@ -41,6 +42,11 @@ TEST(CantileverConvergence, TipDeflectionConvergesAtSecondOrder) {
   const double I = H * H * H / 12.0, A = H, G = E / (2 * (1 + nu));
   const double timoshenko = -(P * L * L * L / (3 * E * I) + P * L / (5.0 / 6.0 * G * A));
   const double extrapolated = d3 + (d3 - d2) / (std::pow(2.0, order) - 1.0);  // Richardson
+  test::record_accuracy("cantilever.convergence_order", std::abs(order - 2.0), 0.4,
+                        "CST displacement error O(h^2); measured order minus 2");
+  test::record_accuracy("cantilever.extrapolated_tip_deflection",
+                        std::abs(extrapolated / timoshenko - 1.0), 0.03,
+                        "Timoshenko beam, kappa = 5/6 (clamped-end effect a few %)");
   EXPECT_NEAR(extrapolated, timoshenko, 0.03 * std::abs(timoshenko));  // clamped-end effect
 }
 

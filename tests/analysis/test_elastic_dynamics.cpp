@@ -8,6 +8,7 @@
 
 #include "analysis/simulation.h"
 #include "model_builders.h"
+#include "common/verification_record.h"
 
 namespace femdem {
 namespace {
@@ -57,6 +58,8 @@ TEST(ExplicitDynamics, UndampedVibrationConservesEnergyOver1e4Steps) {
   }
   ASSERT_GT(max_work, 0.0);
   EXPECT_EQ(max_dissipated, 0.0) << "the joints must stay elastic in this test";
+  test::record_accuracy("undamped_vibration.energy_balance", max_error / max_work, 0.01,
+                        "W_ext = K + U + E_interface (no dissipation), >= 1e4 steps");
   EXPECT_LT(max_error / max_work, 0.01);  // issue 3: total energy conserved within 1 %
 }
 
@@ -80,6 +83,8 @@ TEST(ExplicitDynamics, PWaveArrivesAtLOverC) {
   ASSERT_TRUE(r.success) << r.message;
   const double v = p / (rho * c);
   const double t_arrival = r.time - r.control_displacements[0].x() / v;
+  test::record_accuracy("p_wave.arrival_time", std::abs(t_arrival * c / x_probe - 1.0), 0.02,
+                        "t = L / c, c = sqrt(E / rho) (1D bar, nu = 0)");
   EXPECT_NEAR(t_arrival, x_probe / c, 0.02 * x_probe / c);  // issue 3: within 2 % of L / c
 }
 

@@ -18,6 +18,7 @@
 #include "analysis/explicit_dynamics.h"
 #include "analysis/simulation.h"
 #include "model_builders.h"
+#include "common/verification_record.h"
 
 namespace femdem {
 namespace {
@@ -119,6 +120,8 @@ TEST(FrictionDynamics, BlockOnInclineSlidesWithCoulombAcceleration) {
   const double a_exact = kG * (std::sin(theta) - kMu * std::cos(theta));
   // Fit after 0.05 s: the first milliseconds are the elastic loading of the sticking contact.
   const double a = fitted_acceleration(s, 0.05);
+  test::record_accuracy("incline_slide.acceleration", std::abs(a / a_exact - 1.0), 0.01,
+                        "a = g (sin(theta) - mu cos(theta)), rigid block in steady sliding");
   EXPECT_NEAR(a, a_exact, 0.01 * a_exact);  // issue 3: within 1 %
   ASSERT_GT(s.x.back() - s.x.front(), 0.2 * 0.5);  // slid past the handover (10 % of the 0.5 m joint)
 }
@@ -127,6 +130,9 @@ TEST(FrictionDynamics, LaunchedBlockStopsAfterV0SquaredOverTwoMuG) {
   const double v0 = 1.0, d_exact = v0 * v0 / (2 * kMu * kG), t_stop = v0 / (kMu * kG);
   const SliderTrack s = run_slider(slider_model(0.0, -kG, 1.5 * t_stop), kG, v0);
   EXPECT_LT(std::abs(s.v.back()), 1e-2 * v0) << "the block must have stopped";
+  test::record_accuracy("launched_block.stopping_distance",
+                        std::abs((s.x.back() - s.x.front()) / d_exact - 1.0), 0.005,
+                        "d = v0^2 / (2 mu g), Xiang, Munjiza & Latham 2009");
   EXPECT_NEAR(s.x.back() - s.x.front(), d_exact, 0.005 * d_exact);  // issue 3: within 0.5 %
 }
 

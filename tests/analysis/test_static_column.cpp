@@ -11,10 +11,12 @@
 //    discretization error at h = H/8 is bounded by the Richardson estimate from two meshes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/simulation.h"
 #include "model_builders.h"
+#include "common/verification_record.h"
 
 namespace femdem {
 namespace {
@@ -81,12 +83,16 @@ TEST_P(StaticColumn, JointTractionsAndBlockStressesEqualTheWeightAbove) {
     EXPECT_NEAR(mean_syy / area, expected, tol * std::abs(expected)) << "block " << b;
   }
   ASSERT_EQ(frame.interfaces.size(), 2u);
+  double worst_traction = 0.0;
   for (std::size_t k = 0; k < frame.interfaces.size(); ++k) {
     const double y = sim.mesh.nodes[sim.mesh.interfaces[k].a0].y();
     const double expected = -kRho * kG * (kTotalH - y);  // mean traction = weight above / area
+    worst_traction = std::max(worst_traction, std::abs(frame.interfaces[k].normal_traction / expected - 1.0));
     EXPECT_NEAR(frame.interfaces[k].normal_traction, expected, tol * std::abs(expected)) << "joint at y = " << y;
     EXPECT_NEAR(frame.interfaces[k].shear_traction, 0.0, tol * std::abs(expected));
   }
+  test::record_accuracy(std::string("stack_") + (GetParam() ? "bonded" : "dry") + ".joint_traction",
+                        worst_traction, tol, "mean joint traction = weight above / area");
 }
 
 TEST_P(StaticColumn, TopDisplacementConvergesToColumnPlusJointCompliance) {
@@ -103,6 +109,9 @@ TEST_P(StaticColumn, TopDisplacementConvergesToColumnPlusJointCompliance) {
   // coarse-mesh error of CST with unevenly lumped gravity is a few per cent; it falls ~h^2).
   EXPECT_LT(err[1], err[0]) << "errors " << err[0] << " " << err[1] << " " << err[2];
   EXPECT_LT(err[2], err[1]) << "errors " << err[0] << " " << err[1] << " " << err[2];
+  test::record_accuracy(std::string("stack_") + (GetParam() ? "bonded" : "dry") + ".top_displacement_h8",
+                        err[2] / std::abs(exact), 0.005,
+                        "rho g H^2 / (2 E) + sum w_above / pn (column + joint compliance)");
   EXPECT_LT(err[2], 0.005 * std::abs(exact)) << "errors " << err[0] << " " << err[1] << " " << err[2];
 }
 

@@ -4,10 +4,12 @@
 // Newton tolerance and the residual motion of the damped run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/simulation.h"
 #include "model_builders.h"
+#include "common/verification_record.h"
 
 namespace femdem {
 namespace {
@@ -71,6 +73,12 @@ TEST(StaticVsDynamic, DampedExplicitRunSettlesOnTheStaticSolution) {
   const RunResult rd = run(s_dyn, nullptr);
   ASSERT_TRUE(rd.success) << rd.message;
 
+  double worst = 0.0;
+  for (std::size_t i = 0; i < rs.control_displacements.size(); ++i)
+    worst = std::max(worst, (rs.control_displacements[i] - rd.control_displacements[i]).norm() /
+                                rs.control_displacements[i].norm());
+  test::record_accuracy("static_vs_damped_explicit.displacement", worst, 1e-5,
+                        "same discrete equations f_int(u) = f_ext; 22-block wall");
   for (std::size_t i = 0; i < rs.control_displacements.size(); ++i) {
     const Vec2 a = rs.control_displacements[i], b = rd.control_displacements[i];
     EXPECT_LT((a - b).norm(), 1e-5 * a.norm()) << "control point " << i << ": static " << a.transpose()

@@ -3,6 +3,7 @@
 // every step). Above the friction angle the block slides with a = g (sin theta - mu cos theta);
 // below it, it sticks; the energy balance closes with the friction work.
 #include <gtest/gtest.h>
+#include "common/verification_record.h"
 
 #include <cmath>
 
@@ -122,6 +123,8 @@ TEST(ContactDynamics, BlockSlidesDownAnInclineAtTheFrictionLimitedAcceleration) 
   // The normal penalty rings (the block is dropped with zero gap): the normal force, hence the
   // friction, oscillates around m g cos(theta) at ~1 kHz and averages out over 0.25 s; the
   // block also rocks a little. Allowed 1 % (measured 0.04 %).
+  test::record_accuracy("contact_incline.displacement", std::abs(r.displacement_along / expected - 1.0),
+                        0.01, "x = a t^2 / 2, a = g (sin(theta) - mu cos(theta))");
   EXPECT_NEAR(r.displacement_along, expected, 0.01 * std::abs(expected));
   // Friction work mu m g cos(theta) s, within the same 1 % (measured 0.3 %); the energy balance
   // closes to 1e-3 of it (measured 1.1e-4: central differences conserve a shadow energy, the

@@ -5,6 +5,7 @@
 //     parameters matches the covariance predicted by estimate_uncertainty (standard deviations
 //     within 20 %, correlations within 0.1).
 #include <gtest/gtest.h>
+#include "common/verification_record.h"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -78,6 +79,9 @@ TEST(RefinementRecovery, CovarianceMatchesTheMonteCarloScatter) {
     const double ratio = std::sqrt(sample(k, k)) / predicted.std_error[k];
     // 300 draws: the sample std has relative standard error 1/sqrt(2 * 300) = 4 %; 20 % is the
     // issue's tolerance (5 standard errors, also covering the nonlinearity of the model).
+    test::record_accuracy("covariance_vs_monte_carlo.std_ratio_p" + std::to_string(k),
+                          std::abs(ratio - 1.0), 0.2,
+                          "linearised covariance vs scatter of repeated noisy fits");
     EXPECT_NEAR(ratio, 1.0, 0.2) << "parameter " << k;
     std::printf("parameter %d: Monte Carlo std %.4g, predicted %.4g, ratio %.3f\n", k, std::sqrt(sample(k, k)),
                 predicted.std_error[k], ratio);

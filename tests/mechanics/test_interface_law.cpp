@@ -11,6 +11,7 @@
 
 #include "mechanics/interface_law.h"
 #include "mortar_fixture.h"
+#include "common/verification_record.h"
 #include "mechanics/quadrature.h"
 
 namespace femdem {
@@ -126,6 +127,10 @@ TEST(InterfaceLaw, PureTensionPeakIsFtAndWorkIsGf) {
     previous_diss = h.dissipated;
   }
   // Peak: sampled every dx = delta_c / 19000 near a smooth maximum, error O(dx^2): 1e-6.
+  test::record_accuracy("joint_tension.peak_traction", std::abs(peak / law.ft - 1.0), 1e-6,
+                        "peak = f_t (Munjiza 2004, softening law)");
+  test::record_accuracy("joint_tension.fracture_work", std::abs(work / law.Gf - 1.0), 1e-3,
+                        "work of separation = G_f");
   EXPECT_NEAR(peak, law.ft, 1e-6 * law.ft);
   // Work: trapezoid rule, O(dx) at the kinks at delta_p and delta_c; 1e-3 (brief: 2 %).
   EXPECT_NEAR(work, law.Gf, 1e-3 * law.Gf);
@@ -192,6 +197,9 @@ TEST(InterfaceLaw, ShearUnderCompressionPeakResidualAndGfII) {
     if (slip > 10 * law.slip_c) break;  // guard; the loop ends at 2 s_c
   }
   // The peak is within one elastic step of c + mu sigma: 1e-4, tolerance 2e-4 (brief: 2 %).
+  test::record_accuracy("joint_shear.peak_traction",
+                        std::abs(peak / (law.c + law.mu * sigma) - 1.0), 2e-4,
+                        "tau_peak = c + mu sigma (Mohr-Coulomb)");
   EXPECT_NEAR(peak, law.c + law.mu * sigma, 2e-4 * (law.c + law.mu * sigma));
   EXPECT_NEAR(last, law.mu * sigma, 1e-12 * sigma);  // exact Coulomb after full damage
   EXPECT_EQ(h.mode, FailureMode::Shear);
