@@ -84,6 +84,10 @@ def main() -> int:
         values[f"table6.max.{name}"] = first["bounds"]["upper"][k]
         values[f"table6.opt.{name}"] = first["best_x"][k]
     values["fig11.convergence_generation"] = last_improvement(first["history"])
+    # The Figure 10 / Eq. 4 constants the runs used (from the evaluator, not typed here).
+    values["sec4.kinetic_energy_threshold"] = first["settings"]["stable_energy"]
+    values["sec4.out_scaling"] = first["settings"]["out_scale"]
+    values["sec4.epsilon"] = first["objective_epsilon"]
     limit = math.log(1e-16)
     points = []
     for seed, r in enumerate(runs, start=1):

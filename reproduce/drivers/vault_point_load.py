@@ -53,7 +53,8 @@ def main() -> int:
     rows = []
     for F in forces:
         path = os.path.join(work, f"sf_F{F / 1e3:g}kN.json")
-        cmd = [args.femdem, "vault", "sf", "--heights", f"{he:g}", "--crown-force", f"{F:g}", "--json", path]
+        cmd = [args.femdem, "vault", "sf", "--heights", f"{he:g}", "--crown-force", f"{F:g}", "--sf-max", "20",
+               "--json", path]
         proc = subprocess.run(cmd, stdout=subprocess.PIPE, text=True)
         if proc.returncode != 0:
             raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode})")

@@ -88,7 +88,7 @@ def main() -> int:
     results = {}
     for name, opts, what in READINGS[:max(1, args.readings)]:
         path = os.path.join(work, f"sf_{name}.json")
-        cmd = [args.femdem, "vault", "sf", "--heights", args.heights, "--json", path] + opts
+        cmd = [args.femdem, "vault", "sf", "--heights", args.heights, "--sf-max", "20", "--json", path] + opts
         proc = subprocess.run(cmd, stdout=subprocess.PIPE, text=True)
         if proc.returncode != 0:
             raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode})")

@@ -25,6 +25,7 @@
 #include "core/input_error.h"
 #include "io/atomic_file.h"
 #include "identification/history_csv.h"
+#include "identification/objectives.h"
 #include "vault/vault_cli_options.h"
 #include "vault/vault_identification.h"
 #include "vault/vault_sf_search.h"
@@ -90,6 +91,7 @@ nlohmann::json identification_json(const vault::VaultIdentificationResult& r, co
              {"stop_reason", identification::to_string(r.ga.stop_reason)}, {"wall_seconds", r.ga.wall_seconds},
              {"evaluations", r.ga.stats.evaluations}, {"cache_hits", r.ga.stats.cache_hits},
              {"failures", r.ga.stats.failures}};
+  j["objective_epsilon"] = identification::kObjectiveEpsilon;  // Eq. 4
   j["best_x"] = r.ga.best_x;
   j["best_fitness"] = r.ga.best_fitness;
   j["best_parameters_si"] = vault::parameters_json(r.best);

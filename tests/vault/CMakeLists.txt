@@ -4,3 +4,5 @@ femdem_add_gtest(NAME test_vault LABEL unit SOURCES
   test_vault_rules.cpp)
 femdem_add_gtest(NAME test_vault_verification LABEL verification SOURCES
   test_vault_conditions.cpp)
+femdem_add_gtest(NAME test_vault_cli LABEL smoke SOURCES
+  test_vault_cli.cpp)

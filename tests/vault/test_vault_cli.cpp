@@ -1,0 +1,73 @@
+// `femdem vault conditions|sf` end to end: the JSON they write, and bad options as usage errors
+// (exit 2) that write nothing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch_dir() {
+  const fs::path dir = fs::path(FEMDEM_BINARY_DIR) / "test_scratch" / "vault";
+  fs::create_directories(dir);
+  return dir;
+}
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(FEMDEM_CLI) + " " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(VaultCommand, ConditionsWritesTheRowsAndEq4) {
+  const fs::path out = scratch_dir() / "conditions.json";
+  fs::remove(out);
+  ASSERT_EQ(run("vault conditions --rows 1,6 --table5 text --json " + out.string()), 0);
+  const nlohmann::json j = read_json(out);
+  ASSERT_EQ(j["conditions"].size(), 2u);
+  EXPECT_EQ(j["conditions"][0]["i"], 1);
+  EXPECT_EQ(j["conditions"][1]["fulfil_required"], 1);  // row 6 in the text's reading (E02)
+  EXPECT_EQ(j["table5_reading"], "text");
+  double sum = 0.0;
+  for (const auto& c : j["conditions"]) sum += c["out"].get<double>();
+  EXPECT_DOUBLE_EQ(j["f_v"].get<double>(), std::log(sum + 1e-16));  // Eq. 4
+  EXPECT_EQ(j["parameters"]["pn"], 54.68e9);                          // Table 6 in GN/m (E03)
+}
+
+TEST(VaultCommand, SfBracketsTheFailureOrSaysItIsCensored) {
+  const fs::path out = scratch_dir() / "sf.json";
+  fs::remove(out);
+  ASSERT_EQ(run("vault sf --heights 0.33 --criterion stability --sf-max 12 --sf-tolerance 0.5 --json " + out.string()),
+            0);
+  const nlohmann::json r = read_json(out)["heights"][0]["stability"];
+  const double lo = r["lo"], hi = r["hi"];
+  if (r["bracketed"].get<bool>()) EXPECT_LE(hi - lo, 0.5);
+  else EXPECT_EQ(lo, 12.0);
+  EXPECT_EQ(r["sf"].get<double>(), 0.5 * (lo + hi));
+}
+
+TEST(VaultCommand, BadOptionsAreUsageErrors) {
+  const fs::path out = scratch_dir() / "bad.json";
+  fs::remove(out);
+  EXPECT_EQ(run("vault conditions --rows 7 --json " + out.string()), 2);
+  EXPECT_EQ(run("vault conditions --table5 maybe --json " + out.string()), 2);
+  EXPECT_EQ(run("vault conditions --no-such-option 1"), 2);
+  EXPECT_EQ(run("vault frobnicate"), 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run("vault identify --help"), 0);
+}
+
+}  // namespace
