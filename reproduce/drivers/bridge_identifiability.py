@@ -35,7 +35,8 @@ For each reading:
     rho a(E) + b(E) (b = 0 for gravity only) gives every rho exactly; checked on direct runs
     at the true values (ident.<r>.linearity_error). Snapshot: mass scales with rho too, so no
     such shortcut: a direct n x n grid, geometric in E and rho with the same ratio, so that
-    its diagonal is the line rho / E = true ratio.
+    its diagonal is the line rho / E = true ratio, and a finer cut over rho at E = 32 GPa,
+    which shows the further basins where the oscillation's phase is off by whole periods.
  2. The valley floor: min over rho of the L1 misfit at each E (exact: a weighted median),
     compared with the expected L1 norm of the authors' noise (uniform +-2.5 % of the RMS,
     errata E10): where the floor is below it, one noisy measurement cannot tell that E from
@@ -79,6 +80,7 @@ PAPER_OPTIMUM = {"E": 31.25e9, "nu": 0.144, "rho": 2437.0}
 # The authors' transient (reference README of their repository, via docs/structures.md):
 SNAPSHOT = {"snapshot_time": 0.0825, "time_step": 5e-6, "viscous_damping": 1.2e6}
 NOISE_FRACTION = 0.05  # full width of the uniform noise, in RMS units (E10)
+UNSTABLE_FACTOR = 10.0  # snapshot: |u| above this times the true snapshot's largest = unstable
 
 READINGS = {
     "paper_static": ("paper", "static"),
@@ -92,8 +94,8 @@ READINGS = {
 class Runner:
     """Runs patched bridge models with `femdem run`, `jobs` at a time."""
 
-    def __init__(self, femdem: str, work: str, jobs: int):
-        self.femdem, self.work, self.jobs = femdem, work, jobs
+    def __init__(self, femdem: str, work: str, jobs: int, reuse: bool = False):
+        self.femdem, self.work, self.jobs, self.reuse = femdem, work, jobs, reuse
         self.count, self.walls = 0, []
 
     def build(self, variant: str, analysis: str, contact: bool = False) -> str:
@@ -127,20 +129,25 @@ class Runner:
             m["materials"][0][k] = p[k]
         path = os.path.join(self.work, f"{tag}.json")
         out = os.path.join(self.work, tag)
-        with open(path, "w", encoding="utf-8") as f:
-            json.dump(m, f)
-        t0 = time.monotonic()
-        proc = subprocess.run([self.femdem, "run", path, "-o", out, "--quiet"],
-                              capture_output=True, text=True)
-        wall = time.monotonic() - t0
-        with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
+        summary = os.path.join(out, "summary.json")
+        if self.reuse and _same_json(path, m) and os.path.exists(summary):
+            proc = None  # --reuse: this exact model was run before (same work dir)
+        else:
+            with open(path, "w", encoding="utf-8") as f:
+                json.dump(m, f)
+            if os.path.exists(summary):
+                os.remove(summary)
+            t0 = time.monotonic()
+            proc = subprocess.run([self.femdem, "run", path, "-o", out, "--quiet"],
+                                  capture_output=True, text=True)
+            self.walls.append(time.monotonic() - t0)
+            self.count += 1
+        with open(summary, encoding="utf-8") as f:
             s = json.load(f)
         if allow_divergence and not s.get("success") and "non-finite" in str(s.get("message")):
             return None  # the explicit step is unstable for this (E, rho): reported, not hidden
-        if proc.returncode != 0 or not s.get("success"):
-            raise RuntimeError(f"femdem run {path}: {s.get('message')} {proc.stderr.strip()[-300:]}")
-        self.count += 1
-        self.walls.append(wall)
+        if (proc is not None and proc.returncode != 0) or not s.get("success"):
+            raise RuntimeError(f"femdem run {path}: {s.get('message')}")
         return [c["uy"] for c in s["control_points"]]
 
     def many(self, model_path: str, points: list[dict], prefix: str, allow_divergence: bool = False):
@@ -148,6 +155,14 @@ class Runner:
             futs = [ex.submit(self._one, model_path, p, f"{prefix}_{i}", allow_divergence)
                     for i, p in enumerate(points)]
             return [f.result() for f in futs]
+
+
+def _same_json(path: str, data) -> bool:
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f) == data
+    except (OSError, ValueError):
+        return False
 
 
 def point(E: float, rho: float, nu: float = TRUE["nu"]) -> dict:
@@ -196,16 +211,28 @@ def fine_at(cols_e: list[float], cols: list, E: float):
             ia.interpolate_columns(cols_e, [c[1] for c in cols], E))
 
 
-def snapshot_landscape(run: Runner, model: str, tag: str, n: int) -> dict:
+def snapshot_landscape(run: Runner, model: str, tag: str, n: int, n_cut: int) -> dict:
     """Direct n x n grid. With the authors' fixed step (5e-6 s) the explicit run diverges where
-    E / rho is large (the stable step shrinks like sqrt(rho / E)): those points are None."""
+    E / rho is large (the stable step shrinks like sqrt(rho / E)): those points are None.
+    Plus a cut through the truth at E = 32 GPa over n_cut densities: the snapshot reads the
+    oscillation's phase, so the objective has further basins where the phase is off by whole
+    periods."""
     es = ia.geometric(LOWER["E"], UPPER["E"], n)
     rhos = ia.geometric(LOWER["rho"], UPPER["rho"], n)
+    cut = ia.geometric(LOWER["rho"], UPPER["rho"], n_cut)
     pts = [point(E, r) for E in es for r in rhos]
     pts += [point(PAPER_OPTIMUM["E"], PAPER_OPTIMUM["rho"]),
             point(PAPER_OPTIMUM["E"], PAPER_OPTIMUM["rho"], PAPER_OPTIMUM["nu"])]
+    pts += [point(TRUE["E"], r) for r in cut]
     d = run.many(model, pts, tag, allow_divergence=True)
     d_ex = d[(n // 2) * n + n // 2]
+    # A run that grows without becoming non-finite within 0.0825 s is unstable as well: no
+    # elastic response to self-weight within Table 3's box exceeds the true snapshot's
+    # amplitude tenfold (the static response varies as rho E^-0.75, at most 3.4 times, and a
+    # suddenly applied load at most doubles it).
+    if d_ex is not None:
+        cap = UNSTABLE_FACTOR * max(abs(x) for x in d_ex)
+        d = [None if x is None or max(abs(y) for y in x) > cap else x for x in d]
     if d_ex is None or d[n * n] is None or d[n * n + 1] is None:
         raise RuntimeError(f"{tag}: the explicit run diverges at the true values or the paper's optimum")
     fv = [[None if d[j * n + k] is None else ia.objective_eq1(d_ex, d[j * n + k]) for k in range(n)]
@@ -216,16 +243,17 @@ def snapshot_landscape(run: Runner, model: str, tag: str, n: int) -> dict:
         k = min(ks, key=lambda k: ia.l1(d_ex, d[j * n + k]))
         floor.append(ia.l1(d_ex, d[j * n + k]))
         rho_floor.append(rhos[k])
-    diagonal = [ia.l1(d_ex, d[j * n + j]) for j in range(n)]  # rho / E = true ratio
+    diagonal = [None if d[j * n + j] is None else ia.l1(d_ex, d[j * n + j]) for j in range(n)]  # rho/E fixed
     unstable = [[es[j], rhos[k]] for j in range(n) for k in range(n) if d[j * n + k] is None]
+    cut_l1 = [None if x is None else ia.l1(d_ex, x) for x in d[n * n + 2:]]
     return {"E": es, "rho": rhos, "fv": fv, "floor": floor, "rho_floor": rho_floor,
             "diagonal": diagonal, "d_ex": d_ex, "d_paper_opt": d[n * n],
             "d_paper_opt_nu": d[n * n + 1], "d_rho0": [d[j * n + n // 2] for j in range(n)],
-            "unstable": unstable}
+            "unstable": unstable, "cut_rho": cut, "cut_l1": cut_l1}
 
 
 def identify(femdem: str, work: str, tag: str, model: str, options: dict, sigma: float,
-             names: tuple) -> dict:
+             names: tuple, reuse: bool = False) -> dict:
     """Ceres' covariance at the true point of noise-free data (`femdem identify`)."""
     problem = {
         "format": "femdem-identification", "version": 1,
@@ -242,12 +270,13 @@ def identify(femdem: str, work: str, tag: str, model: str, options: dict, sigma:
     }
     path = os.path.join(work, f"identify_{tag}.json")
     out = os.path.join(work, f"identify_{tag}")
-    with open(path, "w", encoding="utf-8") as f:
-        json.dump(problem, f, indent=1)
     t0 = time.monotonic()
-    proc = subprocess.run([femdem, "identify", path, "-o", out, "--quiet"], capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise RuntimeError(f"femdem identify {path} (exit {proc.returncode}): {proc.stderr.strip()[-500:]}")
+    if not (reuse and _same_json(path, problem) and os.path.exists(os.path.join(out, "summary.json"))):
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(problem, f, indent=1)
+        proc = subprocess.run([femdem, "identify", path, "-o", out, "--quiet"], capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise RuntimeError(f"femdem identify {path} (exit {proc.returncode}): {proc.stderr.strip()[-500:]}")
     with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
         s = json.load(f)
     s["driver_wall_s"] = time.monotonic() - t0
@@ -303,7 +332,10 @@ def main() -> int:
     ap.add_argument("--e-fine", type=int, default=97, help="static landscape: interpolated values of E")
     ap.add_argument("--snapshot", choices=("yes", "no"), default="no")
     ap.add_argument("--snapshot-grid", type=int, default=9, help="snapshot landscape: n x n (odd)")
+    ap.add_argument("--snapshot-cut", type=int, default=25, help="snapshot: densities at E = 32 GPa (odd)")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--reuse", choices=("yes", "no"), default="no",
+                    help="reuse the runs of an earlier call with the same work dir and femdem (for re-analysis)")
     args = ap.parse_args()
     if parse_readings(args.reading):
         print(f"{EXPERIMENT}: runs every reading of E12 and A12 itself; --reading is not used",
@@ -316,7 +348,7 @@ def main() -> int:
     work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
     os.makedirs(work, exist_ok=True)
     t_start = time.monotonic()
-    run = Runner(args.femdem, work, args.jobs)
+    run = Runner(args.femdem, work, args.jobs, reuse=args.reuse == "yes")
     readings = [r for r in READINGS if args.snapshot == "yes" or READINGS[r][1] == "static"]
     values: dict[str, float] = {}
     series: dict[str, dict] = {}
@@ -336,11 +368,10 @@ def main() -> int:
             options: dict = {}
         else:
             model = run.build(variant, "snapshot")
-            land = snapshot_landscape(run, model, r, args.snapshot_grid)
+            land = snapshot_landscape(run, model, r, args.snapshot_grid, args.snapshot_cut)
             options = dict({"analysis": "explicit_snapshot"}, **SNAPSHOT)
             values[f"ident.{r}.unstable_grid_points"] = float(len(land["unstable"]))
-            values[f"ident.{r}.unstable_min_E_over_rho"] = min(
-                (E / rho for E, rho in land["unstable"]), default=0.0)
+            values[f"ident.{r}.unstable_max_rho"] = max((rho for E, rho in land["unstable"]), default=0.0)
         d_ex = land["d_ex"]
         noise = ia.uniform_rms_noise_l1(d_ex, NOISE_FRACTION)
         sigma = ia.uniform_rms_noise_std(d_ex, NOISE_FRACTION)
@@ -381,16 +412,26 @@ def main() -> int:
             land["chi2"] = chi2
         else:
             # Snapshot grid: along its diagonal rho / E is the true ratio.
-            values[f"ident.{r}.diagonal.l1_over_noise.E_lo"] = land["diagonal"][0] / noise
-            values[f"ident.{r}.diagonal.l1_over_noise.E_hi"] = land["diagonal"][-1] / noise
+            for end, f in (("E_lo", land["diagonal"][0]), ("E_hi", land["diagonal"][-1])):
+                if f is not None:
+                    values[f"ident.{r}.diagonal.l1_over_noise.{end}"] = f / noise
+            # Basins of the cut at E = 32 GPa: interior local minima of the misfit over rho.
+            c = land["cut_l1"]
+            minima = [k for k in range(1, len(c) - 1) if None not in (c[k - 1], c[k], c[k + 1])
+                      and c[k] < c[k - 1] and c[k] < c[k + 1]]
+            values[f"ident.{r}.cut.local_minima"] = float(len(minima))
+            for i, k in enumerate(minima):
+                values[f"ident.{r}.cut.minimum{i + 1}.rho"] = land["cut_rho"][k]
+                values[f"ident.{r}.cut.minimum{i + 1}.l1_over_noise"] = c[k] / noise
         values[f"ident.{r}.paper_optimum.misfit_over_noise"] = ia.l1(d_ex, land["d_paper_opt"]) / noise
         values[f"ident.{r}.paper_optimum_with_nu.misfit_over_noise"] = ia.l1(d_ex, land["d_paper_opt_nu"]) / noise
 
         # Ceres evaluates its Jacobians one run after another: the two problems run side by side.
         id_model = model if analysis == "static" else static_models[variant]
         with cf.ThreadPoolExecutor(max_workers=min(2, args.jobs)) as ex:
-            f3 = ex.submit(identify, args.femdem, work, r, id_model, options, sigma, NAMES)
-            f2 = ex.submit(identify, args.femdem, work, r + "_E_rho", id_model, options, sigma, ("E", "rho"))
+            f3 = ex.submit(identify, args.femdem, work, r, id_model, options, sigma, NAMES, run.reuse)
+            f2 = ex.submit(identify, args.femdem, work, r + "_E_rho", id_model, options, sigma,
+                           ("E", "rho"), run.reuse)
             summ, summ2 = f3.result(), f2.result()
         values.update(uncertainty_values(f"ident.{r}.ceres3", summ, NAMES))
         values.update(uncertainty_values(f"ident.{r}.ceres2", summ2, ("E", "rho")))
@@ -406,7 +447,9 @@ def main() -> int:
             "x_label": "E", "y_label": "rho at the valley floor", "label": r,
             "reading": r, "rho": land["rho"], "fv": land["fv"],
             "floor_over_noise": floor_over_noise, "chi2_profile": land.get("chi2", []),
-            "diagonal_over_noise": [f / noise for f in land.get("diagonal", [])],
+            "diagonal_over_noise": [None if f is None else f / noise for f in land.get("diagonal", [])],
+            "cut_rho": land.get("cut_rho", []),
+            "cut_over_noise": [None if f is None else f / noise for f in land.get("cut_l1", [])],
             "ceres_cov_E_rho": covariance(summ2), "grid": "columns" if analysis == "static" else "direct"}
         provenance["readings"][r] = {"model": os.path.basename(model), "options": options,
                                      "wall_s": round(time.monotonic() - t0, 2),
@@ -438,7 +481,8 @@ def main() -> int:
                                                                / values[f"ident.{v}_static.crown_uy_mm"])
 
     values["ident.solver_runs"] = float(run.count)
-    values["ident.median_run_wall_s"] = statistics.median(run.walls)
+    if run.walls:  # (none when every run was reused)
+        values["ident.median_run_wall_s"] = statistics.median(run.walls)
     write_results(args.results, EXPERIMENT, args.mode, values, series=series,
                   assumptions=["E07: nu in [0.075, 0.2]", "E10: sigma of the uniform +-2.5 % RMS noise",
                                "E11: Eq. 1, natural log", "E12: both readings", "A12: both readings",

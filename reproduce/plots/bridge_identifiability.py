@@ -11,8 +11,9 @@ Writes
       Ceres' 95 % ellipse for the authors' noise level, the true values and the paper's
       Table 3 optimum;
   bridge_identifiability_valley.{png,pdf}: along the valley, the noise-free L1 misfit in units
-      of the L1 norm of the authors' noise (left), and sqrt(Delta chi^2) of the least-squares
-      profile over rho (right: 1 = one standard deviation of E with nu fixed).
+      of the L1 norm of the authors' noise (left), sqrt(Delta chi^2) of the least-squares
+      profile over rho (middle: 1 = one standard deviation of E with nu fixed), and for the
+      snapshot readings the misfit over rho at E = 32 GPa (right: the further basins).
 """
 from __future__ import annotations
 
@@ -63,7 +64,8 @@ def landscape(series: dict, out: str) -> None:
         cs = ax.contourf(E, rho, fv, levels=levels, cmap="viridis")
         ax.contour(E, rho, fv, levels=levels[::2], colors="white", linewidths=0.3)
         ax.plot(E, TRUE_RHO * E / TRUE_E, color="white", linestyle="--", linewidth=0.9, label="_nolegend_")
-        ps.plot_ours(ax, E, s["y"], label="valley floor", color="C3", marker=None, linewidth=1.2)
+        if s.get("grid") == "columns":  # a 7 x 7 grid cannot resolve the snapshot's valley floor
+            ps.plot_ours(ax, E, s["y"], label="valley floor", color="C3", marker=None, linewidth=1.2)
         ex, ey = ellipse(s["ceres_cov_E_rho"])
         ps.plot_ours(ax, ex, ey, label="Ceres 95 % ellipse", color="C1", marker=None, linewidth=1.2)
         ps.plot_ours(ax, [TRUE_E], [TRUE_RHO], label="true values", color="C1", marker="*",
@@ -91,23 +93,22 @@ def landscape(series: dict, out: str) -> None:
 
 
 def valley(series: dict, out: str) -> None:
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=ps.DOUBLE_COLUMN)
+    cuts = [k for k in TITLES if series.get(f"landscape_{k}", {}).get("cut_rho")]
+    fig, axes = plt.subplots(1, 3 if cuts else 2, figsize=(10.5, 3.2) if cuts else ps.DOUBLE_COLUMN)
+    a1, a2 = axes[0], axes[1]
     for i, k in enumerate(TITLES):
         s = series.get(f"landscape_{k}")
         if not s:
             continue
         label = TITLES[k].split(") ", 1)[1]
-        if s.get("grid") == "columns":
+        if s.get("grid") == "columns":  # static readings (the snapshot grid is too coarse)
             ps.plot_ours(a1, s["x"], s["floor_over_noise"], label=label, color=f"C{i}", marker=None)
             ps.plot_ours(a2, s["x"], [math.sqrt(c) for c in s["chi2_profile"]], label=label,
                          color=f"C{i}", marker=None)
-        else:  # snapshot grid: its diagonal (rho / E = true ratio)
-            ps.plot_ours(a1, s["x"], s["diagonal_over_noise"], label=label + " (rho/E fixed)",
-                         color=f"C{i}", linestyle="--", marker="o")
     a1.axhline(1.0, color="black", linewidth=0.8, label="_nolegend_")
     a1.set_yscale("log")
     a1.set_xscale("log")
-    a1.set_title("valley floor: L1 misfit / L1 norm of the noise")
+    a1.set_title("static: valley floor, L1 misfit / noise L1 norm")
     ps.label_axes(a1, ("E", "GPa"), ("misfit / noise", "-"))
     a1.set_ylim(1e-2, 3)
     a1.legend(loc="lower center", fontsize=6, frameon=True)
@@ -116,7 +117,7 @@ def valley(series: dict, out: str) -> None:
         a2.axhline(lev, color="black", linewidth=0.8, linestyle=":" if lev > 1 else "-", label="_nolegend_")
     a2.set_xscale("log")
     a2.set_yscale("log")
-    a2.set_title("least-squares profile over rho (nu fixed)")
+    a2.set_title("static: least-squares profile over rho (nu fixed)")
     ps.label_axes(a2, ("E", "GPa"), ("sqrt(Delta chi^2)", "-"))
     a2.set_ylim(0.1, 20)
     a2.legend(loc="lower center", fontsize=6, frameon=True)
@@ -125,6 +126,23 @@ def valley(series: dict, out: str) -> None:
         a.set_xticks([16, 24, 32, 48, 64])
         a.set_xticklabels(["16", "24", "32", "48", "64"])
         a.minorticks_off()
+    if cuts:  # snapshot: the misfit over rho at the true E (basins one oscillation period apart)
+        a3 = axes[2]
+        for k in cuts:
+            s = series[f"landscape_{k}"]
+            i = list(TITLES).index(k)
+            y = [np.nan if v is None else max(v, 1e-3) for v in s["cut_over_noise"]]
+            ps.plot_ours(a3, s["cut_rho"], y, label=TITLES[k].split(") ", 1)[1], color=f"C{i}")
+        a3.axhline(1.0, color="black", linewidth=0.8, label="_nolegend_")
+        a3.set_xscale("log")
+        a3.set_yscale("log")
+        a3.set_title("snapshot: cut at E = 32 GPa")
+        ps.label_axes(a3, ("rho", "kg/m3"), ("misfit / noise", "-"))
+        a3.set_xticks([1250, 1800, 2500, 3500, 5000])
+        a3.set_xticklabels(["1250", "1800", "2500", "3500", "5000"])
+        a3.minorticks_off()
+        a3.legend(loc="lower center", fontsize=6, frameon=True)
+        ps.finish(a3, legend=False)
     fig.tight_layout()
     ps.save(fig, out, "bridge_identifiability_valley")
 
