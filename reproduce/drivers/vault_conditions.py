@@ -32,7 +32,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
+from femdem_repro.driver_io import VAULT_READING_FLAGS, driver_arguments, parse_readings, reading_flags, write_results  # noqa: E402
 
 EXPERIMENT = "vault_conditions"
 
@@ -81,19 +81,35 @@ def run_conditions(femdem: str, work: str, name: str, options: list[str]) -> dic
         return json.load(f)
 
 
-def f_v(conditions: list[dict], required: list[int]) -> float:
-    """Eq. 4 with the adopted out_i rules (errata E15) for another reading of the flags."""
+def f_v(result: dict, required: list[int]) -> float | None:
+    """Eq. 4 for another reading of the required flags (errata E01, E02), from the C++ JSON.
+
+    The runs are those of the CLI's reading; a row whose required flag is the same keeps the
+    CLI's out_i; a row whose flag differs gets the adopted rule (errata E15) for the other flag,
+    with the run's own settings (stable_energy, sigma_u, out_scale). The literal rule does not
+    depend on the flag. None if an evaluation failed (a diverged run has no out_i)."""
+    st = result["settings"]
     total = 0.0
-    for c, req in zip(conditions, required):
-        if c["fulfil_observed"] == req:
+    for c, req in zip(result["conditions"], required):
+        if c.get("evaluation_failed") or c["out"] is None:
+            return None
+        if req == c["fulfil_required"] or st["out_rule"] == "literal":
+            total += c["out"]
+        elif c["fulfil_observed"] == req:
             continue
-        ke = c["kinetic_energy"] if c["kinetic_energy"] is not None else 100.0
-        sg = c["sigma_mx"] if c["sigma_mx"] is not None else 2e7
-        if c["type"] == 0:
-            total += (ke if req == 0 else 10.0 - ke) * 1e-11
+        elif c["type"] == 0:
+            ke = c["kinetic_energy"]
+            total += (ke if req == 0 else st["stable_energy"] - ke) * st["out_scale"]
         else:
-            total += abs(1e7 - sg) * 1e-11
-    return math.log(total + 1e-16)
+            total += abs(st["sigma_u"] - c["sigma_mx"]) * st["out_scale"]
+    return math.log(total + 1e-16)  # Eq. 4 (errata E11: natural log, 1e-16 as in the CLI)
+
+
+def f_v_or_exit(result: dict, required: list[int], name: str) -> float:
+    v = f_v(result, required)
+    if v is None:
+        raise SystemExit(f"{EXPERIMENT}: variant {name}: a condition run diverged (evaluation failed)")
+    return v
 
 
 def main() -> int:
@@ -101,11 +117,13 @@ def main() -> int:
     ap.add_argument("--femdem", required=True)
     args = ap.parse_args()
     readings = parse_readings(args.reading)
+    flags = reading_flags(readings, {k: v for k, v in VAULT_READING_FLAGS.items() if k[0] not in ('E01', 'E02')},
+                          EXPERIMENT)
     work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
     os.makedirs(work, exist_ok=True)
     t0 = time.time()
 
-    base = run_conditions(args.femdem, work, "default", [])
+    base = run_conditions(args.femdem, work, "default", flags)
     conds = base["conditions"]
     values: dict[str, float] = {"sec4.conditions": len(conds)}
     for c in conds:
@@ -120,18 +138,18 @@ def main() -> int:
         values[f"vault.default.row{i}.sigma_mx"] = (c["sigma_mx"] or 0.0) / 1e6
         values[f"vault.default.row{i}.wall_s"] = c["wall_seconds"]
     for r, req in READINGS.items():
-        values[f"vault.default.f_v.{r}"] = f_v(conds, req)
+        values[f"vault.default.f_v.{r}"] = f_v_or_exit(base, req, "default")
         values[f"vault.default.met.{r}"] = sum(c["fulfil_observed"] == q for c, q in zip(conds, req))
 
     variants = VARIANTS_FULL if args.mode == "full" else VARIANTS_QUICK
     table = {"default": {"what": "defaults (docs/vault_study.md)", "conditions": conds}}
     for name, (opts, what) in variants.items():
-        res = run_conditions(args.femdem, work, name, opts)
+        res = run_conditions(args.femdem, work, name, opts + flags)
         table[name] = {"what": what, "options": opts, "conditions": res["conditions"]}
         for c in res["conditions"]:
             values[f"vault.{name}.row{c['i']}.fulfil"] = c["fulfil_observed"]
         for r, req in READINGS.items():
-            values[f"vault.{name}.f_v.{r}"] = f_v(res["conditions"], req)
+            values[f"vault.{name}.f_v.{r}"] = f_v_or_exit(res, req, name)
     with open(os.path.join(work, "sensitivity.json"), "w", encoding="utf-8") as f:
         json.dump(table, f, indent=1)
 

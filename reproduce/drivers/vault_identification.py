@@ -31,7 +31,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
+from femdem_repro.driver_io import VAULT_READING_FLAGS, driver_arguments, parse_readings, reading_flags, write_results  # noqa: E402
 
 EXPERIMENT = "vault_identification"
 NAMES = ["p_n", "p_t", "mu", "c", "p_f", "G_f"]
@@ -54,11 +54,11 @@ def main() -> int:
     ap.add_argument("--threads", type=int, default=0)
     args = ap.parse_args()
     readings = parse_readings(args.reading)
-    table5 = "adopted"
-    if readings.get("E01") == "as_printed":
-        table5 = "as_printed"
-    if readings.get("E02") == "text":
-        table5 = "text"
+    # Table 5 readings (errata E01, E02) -> --table5; the others this driver cannot run exit 2, and
+    # E01=as_printed with E02=text is rejected (no --table5 choice combines them).
+    flags = reading_flags(readings, {k: v for k, v in VAULT_READING_FLAGS.items() if k[0] in ("E01", "E02")},
+                          EXPERIMENT)
+    table5 = flags[1] if flags else "adopted"
     work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
     os.makedirs(work, exist_ok=True)
     t0 = time.time()

@@ -24,7 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
+from femdem_repro.driver_io import VAULT_READING_FLAGS, driver_arguments, parse_readings, reading_flags, write_results  # noqa: E402
 
 EXPERIMENT = "vault_model"
 HE = 2.0  # embankment of Table 5 rows 2-3 [m]
@@ -84,17 +84,18 @@ def main() -> int:
     ap.add_argument("--femdem", required=True)
     args = ap.parse_args()
     readings = parse_readings(args.reading)
+    flags = reading_flags(readings, {k: v for k, v in VAULT_READING_FLAGS.items() if k[0] in ('E03', 'E06')}, EXPERIMENT)
     work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
     os.makedirs(work, exist_ok=True)
     model_path = os.path.join(work, "vault.json")
-    subprocess.run([args.femdem, "build", "vault", "--he", str(HE), "--vtk", "no", "-o", model_path],
+    subprocess.run([args.femdem, "build", "vault", "--he", str(HE), "--vtk", "no", "-o", model_path] + flags,
                    check=True, capture_output=True, text=True)
     with open(model_path, encoding="utf-8") as f:
         model = json.load(f)
     values = measure(model)
     # sigma_u is the condition evaluator's (a setting, not in the model file).
     cond_path = os.path.join(work, "settings.json")
-    subprocess.run([args.femdem, "vault", "conditions", "--rows", "1", "--json", cond_path],
+    subprocess.run([args.femdem, "vault", "conditions", "--rows", "1", "--json", cond_path] + flags,
                    check=True, capture_output=True, text=True)
     with open(cond_path, encoding="utf-8") as f:
         values["table4.sigma_u"] = json.load(f)["settings"]["sigma_u"] / 1e6

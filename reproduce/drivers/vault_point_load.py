@@ -23,7 +23,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
+from femdem_repro.driver_io import VAULT_READING_FLAGS, driver_arguments, parse_readings, reading_flags, write_results  # noqa: E402
 from femdem_repro.reference import load_reference_dir  # noqa: E402
 
 EXPERIMENT = "vault_point_load"
@@ -43,6 +43,8 @@ def main() -> int:
     ap.add_argument("--loads", type=int, default=10, help="number of F values from 0 to F_max")
     args = ap.parse_args()
     extra = parse_readings(args.reading)
+    flags = reading_flags(extra, {k: v for k, v in VAULT_READING_FLAGS.items() if k[0] in ('E03', 'E06', 'A11')},
+                          EXPERIMENT)
     he = reference_value("fig13.h_e")                  # 0.2 m
     f_max = reference_value("fig13.force_max") * 1e3   # 180 kN -> N
     work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
@@ -54,14 +56,14 @@ def main() -> int:
     for F in forces:
         path = os.path.join(work, f"sf_F{F / 1e3:g}kN.json")
         cmd = [args.femdem, "vault", "sf", "--heights", f"{he:g}", "--crown-force", f"{F:g}", "--sf-max", "20",
-               "--json", path]
+               "--json", path] + flags
         proc = subprocess.run(cmd, stdout=subprocess.PIPE, text=True)
         if proc.returncode != 0:
             raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode})")
         with open(path, encoding="utf-8") as f:
             h = json.load(f)["heights"][0]
         rows.append({"F_kN": F / 1e3, "stability": h["stability"]["sf"], "crushing": h["crushing"]["sf"],
-                     "bracketed": h["stability"]["bracketed"] or h["crushing"]["bracketed"]})
+                     "bracketed": h["stability"]["bracketed"] and h["crushing"]["bracketed"]})
         sys.stderr.write(f"vault_point_load: F = {F / 1e3:g} kN: SF = {min(rows[-1]['stability'], rows[-1]['crushing']):.3f}"
                          f" ({time.time() - t0:.1f} s)\n")
     values = {"fig13.h_e": he, "fig13.force_max": forces[-1] / 1e3}

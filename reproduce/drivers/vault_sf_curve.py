@@ -26,7 +26,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
+from femdem_repro.driver_io import VAULT_READING_FLAGS, driver_arguments, parse_readings, reading_flags, write_results  # noqa: E402
 
 EXPERIMENT = "vault_sf_curve"
 READINGS = [
@@ -82,13 +82,15 @@ def main() -> int:
     ap.add_argument("--readings", type=int, default=1, help="how many of the readings to run (1: defaults)")
     args = ap.parse_args()
     extra = parse_readings(args.reading)
+    flags = reading_flags(extra, {k: v for k, v in VAULT_READING_FLAGS.items() if k[0] in ('E03', 'E06', 'A11')},
+                          EXPERIMENT)
     work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
     os.makedirs(work, exist_ok=True)
     t0 = time.time()
     results = {}
     for name, opts, what in READINGS[:max(1, args.readings)]:
         path = os.path.join(work, f"sf_{name}.json")
-        cmd = [args.femdem, "vault", "sf", "--heights", args.heights, "--sf-max", "20", "--json", path] + opts
+        cmd = [args.femdem, "vault", "sf", "--heights", args.heights, "--sf-max", "20", "--json", path] + opts + flags
         proc = subprocess.run(cmd, stdout=subprocess.PIPE, text=True)
         if proc.returncode != 0:
             raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode})")

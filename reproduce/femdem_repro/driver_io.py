@@ -13,6 +13,7 @@ import argparse
 import json
 import os
 import re
+import sys
 
 from .results import FORMAT, VERSION, validate_results
 
@@ -37,6 +38,41 @@ def parse_readings(items: list[str]) -> dict[str, str]:
             raise SystemExit(f"--reading '{item}': expected ID=NAME, e.g. E10=paper")
         out[m.group(1)] = m.group(2)
     return out
+
+
+# Errata readings that `femdem vault ...` can run, as its command-line flags
+# (reference_data/errata.md, "Other reading").
+VAULT_READING_FLAGS: dict[tuple[str, str], list[str]] = {
+    ("E01", "as_printed"): ["--table5", "as_printed"],
+    ("E02", "text"): ["--table5", "text"],
+    ("E03", "table6_mn"): ["--penalty-units", "MN"],
+    ("E06", "c_kpa"): ["--c", "11570"],
+    ("E15", "literal"): ["--out-rule", "literal"],
+    ("A11", "von_mises"): ["--stress-measure", "von_mises"],
+    ("A11", "tresca"): ["--stress-measure", "tresca"],
+}
+
+
+def reading_flags(readings: dict[str, str], supported: dict[tuple[str, str], list[str]],
+                  driver: str) -> list[str]:
+    """The command-line flags of the requested readings; exits 2 for one this driver cannot run.
+
+    E01=as_printed and E02=text are exclusive: `--table5` has no choice for rows 4-5 as
+    printed with row 6 unstable, so the combination is rejected rather than silently merged."""
+    if readings.get("E01") == "as_printed" and readings.get("E02") == "text":
+        print(f"{driver}: --reading E01=as_printed and E02=text cannot be combined (--table5 has "
+              "as_printed or text, not rows 4-5 as printed with row 6 unstable)", file=sys.stderr)
+        raise SystemExit(2)
+    flags: list[str] = []
+    for rid, name in readings.items():
+        f = supported.get((rid, name))
+        if f is None:
+            known = ", ".join(f"{a}={b}" for a, b in supported) or "none"
+            print(f"{driver}: --reading {rid}={name} is not supported by this driver (supported: {known})",
+                  file=sys.stderr)
+            raise SystemExit(2)
+        flags += f
+    return flags
 
 
 def write_results(path: str, experiment: str, mode: str, values: dict, *, intervals=None,
