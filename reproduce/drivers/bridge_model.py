@@ -6,7 +6,9 @@ Experiment `bridge_model` of reproduce/manifest.json. Builds the bridge with
 the analysis itself is not used) and measures, from the model JSON and that mesh, every count
 and dimension the paper (Section 3) and the authors' repository state: blocks, triangles,
 triangles per block, nodes, control nodes, wall and arch dimensions. Writes the mesh for the
-Figure 3 plot (reproduce/plots/bridge_mesh.py) as <work-dir>/mesh.json.
+Figure 3 plot (reproduce/plots/bridge_mesh.py) as <work-dir>/mesh.json. Table 2: the stone and
+mortar values the built model carries (table2.*), and the authors' input settings (repo.y.*) as
+the model built with their reading carries them (authors_values).
 
     /usr/bin/python3 reproduce/drivers/bridge_model.py --results out.json --work-dir /tmp/w \
         --femdem build/solver/cli/femdem
@@ -94,6 +96,38 @@ def measure(model: dict, points: list, tris: list, tri_block: list) -> dict:
     }
 
 
+def table2_values(model: dict) -> dict:
+    """Table 2 as the built model carries it, in the reference units (GPa, GN/m3, MPa, N/m:
+    errata E03, E04)."""
+    m, j = model["materials"][0], model["interfaces"][0]
+    return {"table2.E": m["E"] * 1e-9, "table2.nu": m["nu"], "table2.rho": m["rho"],
+            "table2.mu": j["mu"], "table2.p_n": j["pn"] * 1e-9, "table2.p_t": j["pt"] * 1e-9,
+            "table2.c": j["c"] * 1e-6, "table2.p_f": j["pf"] * 1e-9, "table2.G_f": j["Gf"],
+            "table2.f_t": j["ft"] * 1e-6, "table2.f_s": j["fs"] * 1e-6}
+
+
+def authors_values(model: dict) -> dict:
+    """The authors' input settings (actual.y, reference rows repo.y.*) as the model built with
+    their reading carries them (--variant authors --joint-params authors --analysis dynamic).
+    Not reported: joint set 0 (the builder has one joint set, docs/structures.md). steps is
+    duration / time step: the builder stops at the stored snapshot time, 0.0825 s, where the
+    authors requested 20000 steps (0.1 s) and their run was stopped by the wall clock."""
+    m, j, a = model["materials"][0], model["interfaces"][0], model["analysis"]
+    forces = {ld["force"][1] for ld in model["loads"] if ld["type"] == "nodal"}
+    if len(forces) != 1:
+        raise ValueError(f"expected one top-node force, found {sorted(forces)}")
+    return {"repo.y.E": m["E"], "repo.y.nu": m["nu"], "repo.y.rho": m["rho"],
+            "repo.y.gravity": -model["gravity"]["vector"][1],
+            "repo.y.p_n": j["pn"], "repo.y.p_t": j["pt"], "repo.y.mu": j["mu"],
+            "repo.y.viscous_damping": m["damping"]["viscous"],
+            "repo.y.set1.f_s": j["fs"], "repo.y.set1.f_t": j["ft"], "repo.y.set1.c": j["c"],
+            "repo.y.set1.p_f": j["pf"], "repo.y.set1.G_f": j["Gf"],
+            "repo.y.top_node_force": -forces.pop(), "repo.y.time_step": a["time_step"],
+            "repo.y.steps": round(a["duration"] / a["time_step"]),
+            "repo.y.output_every": round(a["output_interval"] / a["time_step"]),
+            "repo.run.snapshot_time": a["duration"]}
+
+
 def main() -> int:
     ap = driver_arguments(EXPERIMENT, __doc__)
     ap.add_argument("--femdem", default=os.path.join(ROOT, "build", "solver", "cli", "femdem"))
@@ -115,6 +149,16 @@ def main() -> int:
         model = json.load(f)
     points, tris, tri_block = read_vtu(os.path.join(work, "run", "vtk", "frame_000000.vtu"))
     values = {k: float(v) for k, v in measure(model, points, tris, tri_block).items()}
+    values.update(table2_values(model))
+    authors_path = os.path.join(work, "bridge_authors_input.json")
+    c = [args.femdem, "build", "bridge", "--variant", "authors", "--joint-params", "authors",
+         "--analysis", "dynamic", "--vtk", "no", "-o", authors_path]
+    p = subprocess.run(c, capture_output=True, text=True)
+    if p.returncode != 0:
+        print(f"{EXPERIMENT}: {' '.join(c)} failed: {p.stderr.strip()[-400:]}", file=sys.stderr)
+        return 1
+    with open(authors_path, encoding="utf-8") as f:
+        values.update({k: float(v) for k, v in authors_values(json.load(f)).items()})
     mesh_path = os.path.join(work, "mesh.json")
     with open(mesh_path + ".tmp", "w", encoding="utf-8") as f:
         json.dump({"points": points, "triangles": tris, "triangle_block": tri_block,

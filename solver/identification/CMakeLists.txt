@@ -17,4 +17,5 @@ target_sources(femdem_solver PRIVATE
   problem_reader.cpp
   refinement.cpp
   thread_pool.cpp
+  timed_forward_model.cpp
   uncertainty.cpp)

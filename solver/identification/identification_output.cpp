@@ -187,6 +187,13 @@ json summary(const IdentificationProblem& p, const MeasurementData& d, const Ide
     }
     s["uncertainty"] = unc;
   }
+  const ForwardModelStats& fm = r.forward_model;
+  s["forward_model"] = {{"calls", fm.calls},
+                        {"failures", fm.failures},
+                        {"total_seconds", fm.total_seconds},
+                        {"median_seconds", fm.median_seconds},
+                        {"min_seconds", fm.min_seconds},
+                        {"max_seconds", fm.max_seconds}};
   s["notes"] = r.notes;
   s["wall_seconds"] = r.wall_seconds;
   return s;

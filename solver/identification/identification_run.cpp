@@ -139,6 +139,9 @@ IdentificationReport run_identification(const IdentificationProblem& problem, st
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   IdentificationReport rep;
+  // Every forward solve of the run goes through the timer (counts and durations for the summary).
+  const auto timed = std::make_shared<const TimedForwardModel>(std::move(model));
+  model = timed;
   auto note = [&](const std::string& s) {
     rep.notes.push_back(s);
     if (controls.log) controls.log(s);
@@ -194,6 +197,7 @@ IdentificationReport run_identification(const IdentificationProblem& problem, st
     if (!rep.uncertainty.message.empty()) note("uncertainty: " + rep.uncertainty.message);
   }
   if (!model->evaluate(rep.estimate, &rep.outputs_estimate)) rep.outputs_estimate.clear();
+  rep.forward_model = timed->stats();
   rep.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return rep;
 }

@@ -14,6 +14,7 @@
 #include "identification/genetic_algorithm.h"
 #include "identification/identification_problem.h"
 #include "identification/refinement.h"
+#include "identification/timed_forward_model.h"
 #include "identification/uncertainty.h"
 
 namespace femdem::identification {
@@ -54,6 +55,7 @@ struct IdentificationReport {
   std::vector<double> outputs_ga;     // model outputs at the GA's best point (empty if it failed)
   std::vector<double> outputs_estimate;
   std::vector<std::string> notes;     // everything sent to the log
+  ForwardModelStats forward_model;    // every forward solve of the run (GA, refinement, covariance, outputs)
   double wall_seconds = 0.0;
 };
 

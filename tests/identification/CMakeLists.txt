@@ -6,7 +6,8 @@ femdem_add_gtest(NAME test_identification LABEL unit SOURCES
   test_ga_run.cpp
   test_objectives_noise.cpp
   test_problem_reader.cpp
-  test_refinement.cpp)
+  test_refinement.cpp
+  test_timed_forward_model.cpp)
 femdem_add_gtest(NAME test_identification_verification LABEL verification SOURCES
   test_ga_global_minimum.cpp
   test_identification_end_to_end.cpp

@@ -12,7 +12,7 @@ if(NOT DEFINED FEMDEM_PYTHON)
   set(FEMDEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib and numpy")
 endif()
 
-foreach(t manifest reference_data compare report plotting identifiability)
+foreach(t manifest reference_data compare report plotting identifiability flow_descriptions)
   add_test(NAME reproduce_${t}
            COMMAND ${FEMDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py)
   set_tests_properties(reproduce_${t} PROPERTIES
@@ -76,4 +76,17 @@ if(TARGET femdem)
                    --expect-findings T1)
   set_tests_properties(bridge_identifiability_claims PROPERTIES
     LABELS paper FIXTURES_REQUIRED bridge_identifiability_results)
+endif()
+
+# Paper Sections 3.2-3.3 (Table 3, Figures 6-8): the bridge identification in quick mode (GA of
+# 5 generations for both structure variants and both noise readings, 2 Monte-Carlo replicates;
+# about 35 s of CPU, 5.5 min wall at a load average of 16): noise-free recovery within 0.1 %,
+# fixed-seed errors within their 95 % intervals, inputs, figures
+# (tests/reproduce/test_bridge_identification.py).
+if(TARGET femdem)
+  add_test(NAME reproduce_bridge_identification
+           COMMAND ${FEMDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_identification.py
+                   $<TARGET_FILE:femdem>)
+  set_tests_properties(reproduce_bridge_identification PROPERTIES
+    LABELS paper TIMEOUT 900 ENVIRONMENT "FEMDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
 endif()

@@ -1,0 +1,47 @@
+// Benchmark of the bridge identification's forward model (paper Section 3.2; issue 6,
+// "Performance": the whole GA + Ceres run of the paper variant must take <= 60 s on 2 cores, the
+// authors' pipeline spent 17 s per forward solve).
+//   BM_BridgeForwardSolve/0   the paper variant (clamped base, pinned sides, gravity, contact on)
+//   BM_BridgeForwardSolve/1   the authors' variant (rollers, -5 kN per top corner node), contact
+//                             detection off as in reproduce/drivers/bridge_identification.py
+// One iteration = one evaluate() of the FemDem forward model at Table 3's real values: patch
+// E, nu, rho into the model JSON, read, mesh, static Newton, 78 control-point displacements.
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "builders/bridge_builder.h"
+#include "identification/forward_model.h"
+
+namespace femdem {
+namespace {
+
+void BM_BridgeForwardSolve(benchmark::State& state) {
+  builders::BridgeOptions o;
+  o.vtk = false;
+  const bool authors = state.range(0) == 1;
+  if (authors) o.variant = builders::BridgeOptions::Variant::Authors;
+  nlohmann::json model = nlohmann::json::parse(builders::build_bridge_model(o, "bench").dump());
+  if (authors) model["contact"]["enabled"] = false;
+  identification::ForwardModelSpec spec;
+  spec.model = model;
+  spec.model_file = "bench-bridge.json";
+  spec.parameter_pointers = {"/materials/0/E", "/materials/0/nu", "/materials/0/rho"};
+  spec.options = {{"file", "bench-bridge.json"}, {"outputs", "uy"}};
+  spec.problem_file = "bench-problem.json";
+  const auto forward = identification::make_femdem_forward_model(spec);
+  const std::vector<double> real = {32e9, 0.15, 2500.0};
+  std::vector<double> uy;
+  for (auto _ : state) {
+    if (!forward->evaluate(real, &uy)) state.SkipWithError("no static equilibrium");
+    benchmark::DoNotOptimize(uy.data());
+  }
+  state.counters["outputs"] = static_cast<double>(uy.size());
+}
+BENCHMARK(BM_BridgeForwardSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace femdem
+
+BENCHMARK_MAIN();

@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Paper test: the bridge identification (Table 3, Figures 6-8) end to end in quick mode.
+
+Runs `reproduce/run_all.py --only bridge_identification bridge_objective_flowchart --mode quick`
+with the femdem binary of this build (argument 1) on a temporary directory (GA of 5
+generations, 2 Monte-Carlo replicates of the headline case; about 35 s of CPU) and
+checks what a quick run can establish honestly:
+
+* noise-free data: GA + Ceres recover E, nu, rho within 0.1 % (the issue's criterion) for both
+  structure variants;
+* noisy data with the fixed seeds (chosen before any run, never selected): each estimate's error
+  lies within 1.96 of its Ceres standard errors, for both variants and both noise readings;
+* the model inputs of Table 3 (real values, bounds) and the objective's epsilon pass their
+  reference checks; every Table 3 target is reported with a Monte-Carlo interval and judged;
+* Figures 6, 7 and 8 are drawn; the forward-solve counts and timings are reported.
+
+Whether the paper's optimum lies in our Monte-Carlo interval is the report's finding (judged
+there with the full run's 20 replicates per case), not this test's: two quick replicates give no
+meaningful interval.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import repro_paths as rp
+from femdem_repro.reference import load_reference_dir
+
+FEMDEM = sys.argv[1] if len(sys.argv) > 1 else None
+ENTRIES = ("table3", "fig06", "fig07", "fig08")
+CASES = [(v, n) for v in ("paper_text", "authors_input") for n in ("uniform_rms", "gaussian_std")]
+
+
+class BridgeIdentificationTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        build_dir = os.path.dirname(os.path.dirname(os.path.dirname(FEMDEM)))
+        cls.proc = subprocess.run(
+            [rp.PYTHON, os.path.join(rp.REPRODUCE, "run_all.py"), "--mode", "quick",
+             "--only", "bridge_identification", "bridge_objective_flowchart",
+             "--build-dir", build_dir, "--output-dir", cls.tmp.name],
+            capture_output=True, text=True, cwd=rp.ROOT)
+        with open(os.path.join(cls.tmp.name, "report.json"), encoding="utf-8") as f:
+            cls.report = json.load(f)
+        with open(os.path.join(cls.tmp.name, "results", "bridge_identification.json"),
+                  encoding="utf-8") as f:
+            cls.results = json.load(f)
+        cls.values = cls.results["values"]
+        cls.refs = load_reference_dir(rp.REFERENCE, [])
+        cls.entries = {e["id"]: e for e in cls.report["entries"] if e["id"] in ENTRIES}
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_run_completes_without_errors(self):
+        self.assertEqual(self.proc.returncode, 0, self.proc.stderr[-3000:])
+        for eid in ENTRIES:
+            self.assertEqual(self.entries[eid]["status"], "implemented", eid)
+            self.assertEqual(self.entries[eid]["errors"], [], eid)
+
+    def test_noise_free_data_are_recovered_within_0_1_percent(self):
+        for v in ("paper_text", "authors_input"):
+            for p in ("E", "nu", "rho"):
+                # the issue's criterion; measured ~1e-10 (Ceres converges to the Newton
+                # solver's round-off once the GA start is in the basin)
+                self.assertLessEqual(self.values[f"bid.{v}.uniform_rms.noise_free.{p}.rel_error"],
+                                     1e-3, (v, p))
+            self.assertEqual(self.values[f"bid.{v}.uniform_rms.noise_free.recovered"], 1.0, v)
+
+    def test_fixed_seed_errors_lie_within_their_95_percent_interval(self):
+        for v, n in CASES:
+            for p in ("E", "nu", "rho"):
+                z = self.values[f"bid.{v}.{n}.seed.{p}.z"]
+                # |error| <= 1.96 standard errors: the two-sided 95 % interval of the linearised
+                # (Gauss-Newton) covariance, docs/identification.md section 5
+                self.assertLessEqual(abs(z), 1.959964, (v, n, p))
+                self.assertEqual(self.values[f"bid.{v}.{n}.seed.{p}.within_95"], 1.0, (v, n, p))
+
+    def test_inputs_and_epsilon_pass_their_reference_checks(self):
+        n = 0
+        for v in self.entries["table3"]["values"]:
+            row = self.refs.rows[v["name"]]
+            if row.role in ("input", "bound"):
+                self.assertEqual(v["verdict"], "pass", (v["name"], v["detail"]))
+                n += 1
+        self.assertEqual(n, 12)  # 9 of Table 3, sec3.noise_level, sec3.epsilon, sec3.migration
+
+    def test_targets_are_reported_with_monte_carlo_intervals(self):
+        for name in ("E", "nu", "rho"):
+            for kind in ("optimal", "error"):
+                key = f"table3.{kind}.{name}"
+                self.assertIn(key, self.values)
+                lo, hi = self.results["intervals"][key]
+                self.assertLessEqual(lo, hi, key)
+        for v in self.entries["table3"]["values"]:
+            row = self.refs.rows[v["name"]]
+            if row.role == "target" and row.check == "spread":
+                self.assertIn(v["verdict"], ("pass", "FAIL"), v["name"])
+
+    def test_forward_solves_are_counted_and_timed(self):
+        for v, n in CASES:
+            pre = f"bid.{v}.{n}.seed"
+            # every GA evaluation is a forward solve; the refinement adds its Jacobians
+            self.assertGreater(self.values[f"{pre}.forward_solves"],
+                               self.values[f"{pre}.ga_evaluations"])
+            self.assertGreater(self.values[f"{pre}.forward_median_s"], 0.0)
+
+    def test_figures_are_drawn(self):
+        for stem in ("fig06_bridge_control_displacements", "fig07_bridge_objective_flowchart",
+                     "fig08_bridge_ga_convergence"):
+            for ext in ("png", "pdf"):
+                self.assertTrue(os.path.getsize(os.path.join(self.tmp.name, f"{stem}.{ext}")))
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
