@@ -111,7 +111,8 @@ void BM_NarrowPhase(benchmark::State& state) {
   for (auto _ : state) {
     found.clear();
     const std::vector<femdem::Aabb> boxes = femdem::narrow_phase_boxes(cb, m.nodes, options);
-    for (const femdem::BlockPair& p : pairs) femdem::detect_pair_contacts(cb, m.nodes, p, boxes, options, found);
+    const std::vector<femdem::EdgeFrame> frames = femdem::boundary_edge_frames(cb, m.nodes);
+    for (const femdem::BlockPair& p : pairs) femdem::detect_pair_contacts(cb, m.nodes, frames, p, boxes, options, found);
     benchmark::DoNotOptimize(found.data());
   }
   state.counters["blocks"] = m.num_blocks();

@@ -68,8 +68,10 @@ struct Assembler::Impl {
 
   ContactManager contacts;
   JointContactSuppression suppression;
-  InternalEnergies energies;
-  Eigen::VectorXd last_u;
+  Eigen::VectorXd last_u;           // displacement of the last evaluation
+  ContactEnergies contact_energies;  // of the last evaluation
+  InternalEnergies energies_;        // of the last evaluation once energies_current
+  bool energies_current = false;
 
   Impl(const Model& m, const Mesh& me)
       : model(m),
@@ -110,7 +112,6 @@ struct Assembler::Impl {
   void internal_force(const Eigen::VectorXd& u, const Eigen::VectorXd* v, Eigen::VectorXd& f,
                       std::vector<Eigen::Triplet<double>>* K) {
     f.setZero(X.size());
-    energies = InternalEnergies{};
     if (K) K->reserve(K->size() + 36 * tri_ref.size() + 64 * joints.size());
 
     // 1. Triangles (finite-strain CST, triangle_element.h).
@@ -128,7 +129,6 @@ struct Assembler::Impl {
       }
       if (v && mat.eta > 0.0) fe += triangle_viscous_force_u(tri_ref[t], mat, ue, gather(*v, n));
       for (int a = 0; a < 3; ++a) f.segment<2>(2 * n[a]) += fe.segment<2>(2 * a);
-      energies.strain += triangle_strain_energy_u(tri_ref[t], mat, ue);
     }
 
     // 2. Joint elements (interface law at Gauss points, joint_element.h), from committed history.
@@ -148,19 +148,37 @@ struct Assembler::Impl {
         fe = joint_force_u(e, law, thickness, ue, h, h_new);
       }
       for (int a = 0; a < 4; ++a) f.segment<2>(2 * e.nodes[a]) += fe.segment<2>(2 * a);
-      energies.interface += joint_stored_energy_u(e, law, thickness, ue, h_new);
     }
-    for (std::size_t j = 0; j < joints.size(); ++j)
-      energies.dissipated_interface += joint_dissipated_energy(joints[j], thickness, &trial[first_point[j]]);
 
     // 3. Contacts between blocks (node-to-segment, contact_manager.h).
     if (model.contact.enabled) {
       contacts.add_internal_force(u, f, K);
-      const ContactEnergies ce = contacts.energies();
-      energies.interface += ce.elastic;
-      energies.dissipated_interface += ce.dissipated;
+      contact_energies = contacts.energies();
     }
     last_u = u;
+    energies_current = false;
+  }
+
+  // Energies of the last internal_force() evaluation, computed when first asked for (the
+  // explicit solver records them every few steps only): the strain energy of the triangles and
+  // the stored and dissipated energies of the joints from the trial histories, plus the
+  // contacts' (kept from the evaluation).
+  const InternalEnergies& energies() {
+    if (energies_current) return energies_;
+    energies_ = InternalEnergies{};
+    for (int t = 0; t < mesh.num_triangles(); ++t)
+      energies_.strain += triangle_strain_energy_u(tri_ref[t], material_of(t), gather(last_u, mesh.triangles[t]));
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const InterfaceHistory* h_new = &trial[first_point[j]];
+      if (joint_active[j])
+        energies_.interface +=
+            joint_stored_energy_u(joints[j], laws[joint_law[j]], thickness, gather(last_u, joints[j].nodes), h_new);
+      energies_.dissipated_interface += joint_dissipated_energy(joints[j], thickness, h_new);
+    }
+    energies_.interface += contact_energies.elastic;
+    energies_.dissipated_interface += contact_energies.dissipated;
+    energies_current = true;
+    return energies_;
   }
 
   void commit() {
@@ -176,6 +194,7 @@ struct Assembler::Impl {
       if (!all_broken || last_u.size() == 0) continue;
       const InterfaceState s = joint_state_u(joints[j], law, gather(last_u, joints[j].nodes), &committed[first_point[j]]);
       if (std::max(std::abs(s.slip), s.opening) > kJointHandoverFraction * joints[j].length) {
+        energies();  // the evaluation's energies still include this joint
         joint_active[j] = 0;
         suppression.set_intact(static_cast<int>(j), false);
       }
@@ -200,7 +219,7 @@ void Assembler::update_contacts(const Eigen::VectorXd& u) {
 
 void Assembler::commit() { impl_->commit(); }
 
-InternalEnergies Assembler::energies() const { return impl_->energies; }
+InternalEnergies Assembler::energies() const { return impl_->energies(); }
 
 std::vector<double> Assembler::nodal_penalty_stiffness() const {
   std::vector<double> k = impl_->contacts.nodal_stiffness_bound();
@@ -232,6 +251,7 @@ void Assembler::fill_frame(const Eigen::VectorXd& u, OutputFrame& frame) const {
 }
 
 int Assembler::num_active_contacts() const { return impl_->contacts.num_penetrating(); }
+int Assembler::num_contacts() const { return static_cast<int>(impl_->contacts.contacts().size()); }
 
 int Assembler::num_broken_joints() const {
   const Impl& I = *impl_;

@@ -58,8 +58,10 @@ class Assembler {
   // Output state of the last evaluation: Cauchy stress per triangle, interface states.
   void fill_frame(const Eigen::VectorXd& u, OutputFrame& frame) const;
 
-  // Counts for reports: active contacts, broken joints.
+  // Counts for reports: active (penetrating) contacts, contacts evaluated in the last
+  // internal_force() call (penetrating or within the activation distance), broken joints.
   int num_active_contacts() const;
+  int num_contacts() const;
   int num_broken_joints() const;
 
  private:

@@ -82,8 +82,11 @@ DynamicResult ExplicitSolver::run(Eigen::VectorXd& u, Eigen::VectorXd& v, const 
   const double out_dt = settings_.output_interval;
   double next_output = out_dt > 0 ? out_dt : INFINITY;
 
-  Eigen::VectorXd f_int(ndof), f_ext(ndof), force(ndof), u_prev = u, F_prev, fint_prev;
-  Eigen::VectorXd force_red, v_red, v_old_red, half_alpha, v_prev = v;
+  // State and work vectors, allocated once: forces at t_n and t_{n-1} (F: the force doing
+  // external work), displacements u_{n-1}, u_{n+1}, velocity v_{n-1/2}, reduced quantities.
+  Eigen::VectorXd f_int(ndof), f_ext(ndof), force(ndof), F(ndof), F_prev(ndof), fint_prev(ndof);
+  Eigen::VectorXd u_prev = u, u_next(ndof), v_prev = v;
+  Eigen::VectorXd force_red, v_red, v_old_red, half_alpha;
   // Reduced (equation) masses and damping masses: tied rigid-beam dofs sum their nodes'.
   Eigen::VectorXd mass_full(ndof), alpha_m_full(ndof), mass_red, alpha_m_red;
   for (int d = 0; d < ndof; ++d) {
@@ -110,16 +113,14 @@ DynamicResult ExplicitSolver::run(Eigen::VectorXd& u, Eigen::VectorXd& v, const 
 
     // 2. Work integrals by the trapezoidal rule over the last increment. The force doing
     //    external work is f_ext on free dofs and the reaction (f_int - f_ext) on prescribed ones.
-    Eigen::VectorXd F = f_ext;
+    F = f_ext;
     for (int d : dofs_.prescribed_dofs()) F[d] = f_int[d];
     if (step > 0) {
-      const Eigen::VectorXd du = u - u_prev;
-      e.external_work += 0.5 * du.dot(F + F_prev);
-      e.internal_work += 0.5 * du.dot(f_int + fint_prev);
+      e.external_work += 0.5 * (u - u_prev).dot(F + F_prev);
+      e.internal_work += 0.5 * (u - u_prev).dot(f_int + fint_prev);
     }
-    F_prev = F;
-    fint_prev = f_int;
-    u_prev = u;
+    F_prev.swap(F);
+    fint_prev.swap(f_int);  // f_int is recomputed next step
 
     // 3. Velocity update of the equations (semi-implicit mass damping), then prescribed dofs.
     dofs_.reduce(force, force_red);
@@ -133,7 +134,7 @@ DynamicResult ExplicitSolver::run(Eigen::VectorXd& u, Eigen::VectorXd& v, const 
 
     const double t_next = t + dt;
     v_prev = v;
-    Eigen::VectorXd u_next = u;
+    u_next = u;
     for (int d = 0; d < ndof; ++d)
       if (dofs_.equation(d) >= 0) {
         v[d] = v_red[dofs_.equation(d)];
@@ -141,7 +142,8 @@ DynamicResult ExplicitSolver::run(Eigen::VectorXd& u, Eigen::VectorXd& v, const 
       }
     dofs_.apply_prescribed(t_next, u_next);
     for (int d : dofs_.prescribed_dofs()) v[d] = (u_next[d] - u[d]) / dt;
-    u = std::move(u_next);
+    u_prev.swap(u);  // u_prev = u_n, u = u_{n+1}
+    u.swap(u_next);
     t = t_next;
     assembler_.commit();
     result.steps = step + 1;

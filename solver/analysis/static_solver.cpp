@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
+#include <vector>
 
 #include <Eigen/SparseCore>
 #include <Eigen/SparseCholesky>
@@ -15,6 +17,127 @@
 
 namespace femdem {
 
+// The reduced tangent K_red = T^T K T (dof_map.h), assembled in place into a compressed
+// column matrix. The assembler appends the tangent as triplets in full dof indices, in an
+// order fixed by the model: triangles and joints first, always the same, then the contacts
+// found, which vary. Each triplet of the layout seen last goes straight to its precomputed value
+// slot (duplicates summed in triplet order, as Eigen's setFromTriplets sums them); triplets
+// past the first difference from that layout look their slot up in the pattern. Only an entry
+// outside the pattern (a new contact coupling, or a new equation numbering) rebuilds it, as
+// the union of the old pattern and the new entries: entries of contacts that are gone stay as
+// explicit zeros, so the symbolic factorization is redone only when couplings are added.
+class StaticSolver::ReducedTangent {
+ public:
+  // Returns true when the sparsity pattern changed since the last call.
+  bool assemble(const std::vector<Eigen::Triplet<double>>& full, const DofMap& dofs) {
+    bool new_pattern = false;
+    if (dofs.equations() != equations_) {
+      equations_ = dofs.equations();
+      num_equations_ = dofs.num_equations();
+      rows_.clear();
+      cols_.clear();
+      build_pattern(full, /*keep_old=*/false);
+      new_pattern = true;
+    } else if (!update_layout(full)) {
+      build_pattern(full, /*keep_old=*/true);
+      new_pattern = true;
+    }
+    double* values = K_.valuePtr();
+    std::fill(values, values + K_.nonZeros(), 0.0);
+    for (std::size_t k = 0; k < full.size(); ++k)
+      if (slot_[k] >= 0) values[slot_[k]] += full[k].value();
+    return new_pattern;
+  }
+
+  const Eigen::SparseMatrix<double>& matrix() const { return K_; }
+
+  // ||K - K^T||_F <= tolerance ||K||_F.
+  bool symmetric(double tolerance) const {
+    const double* v = K_.valuePtr();
+    double asym2 = 0.0, norm2 = 0.0;
+    for (Eigen::Index k = 0; k < K_.nonZeros(); ++k) {
+      const int t = transpose_slot_[k];
+      const double d = t >= 0 ? v[k] - v[t] : v[k];
+      asym2 += t >= 0 ? d * d : 2.0 * d * d;  // an entry without transpose is in K and in K^T
+      norm2 += v[k] * v[k];
+    }
+    return asym2 <= tolerance * tolerance * norm2;
+  }
+
+ private:
+  int equation(int full_dof) const { return equations_[full_dof]; }
+
+  // Value slot of reduced entry (i, j), or -1 when it is not in the pattern.
+  int slot_of(int i, int j) const {
+    const int* inner = K_.innerIndexPtr();
+    const int* begin = inner + K_.outerIndexPtr()[j];
+    const int* end = inner + K_.outerIndexPtr()[j + 1];
+    const int* it = std::lower_bound(begin, end, i);
+    return it != end && *it == i ? static_cast<int>(it - inner) : -1;
+  }
+
+  // Slots of the triplets from the first one that differs from the stored layout; false when
+  // one of them is outside the pattern.
+  bool update_layout(const std::vector<Eigen::Triplet<double>>& full) {
+    std::size_t k0 = 0;
+    const std::size_t common = std::min(full.size(), rows_.size());
+    while (k0 < common && full[k0].row() == rows_[k0] && full[k0].col() == cols_[k0]) ++k0;
+    rows_.resize(full.size());
+    cols_.resize(full.size());
+    slot_.resize(full.size());
+    for (std::size_t k = k0; k < full.size(); ++k) {
+      rows_[k] = full[k].row();
+      cols_[k] = full[k].col();
+      const int i = equation(rows_[k]), j = equation(cols_[k]);
+      slot_[k] = i >= 0 && j >= 0 ? slot_of(i, j) : -1;
+      if (i >= 0 && j >= 0 && slot_[k] < 0) return false;
+    }
+    return true;
+  }
+
+  // Pattern of the triplets' reduced entries (plus the current pattern when keep_old), built
+  // column by column; then the slot of every triplet and the transposed slot of every entry.
+  void build_pattern(const std::vector<Eigen::Triplet<double>>& full, bool keep_old) {
+    const int n = num_equations_;
+    std::vector<std::vector<int>> rows_of(n);
+    if (keep_old)
+      for (int j = 0; j < K_.outerSize(); ++j)
+        rows_of[j].assign(K_.innerIndexPtr() + K_.outerIndexPtr()[j], K_.innerIndexPtr() + K_.outerIndexPtr()[j + 1]);
+    for (const Eigen::Triplet<double>& t : full) {
+      const int i = equation(t.row()), j = equation(t.col());
+      if (i >= 0 && j >= 0) rows_of[j].push_back(i);
+    }
+    Eigen::Index nnz = 0;
+    for (std::vector<int>& r : rows_of) {
+      std::sort(r.begin(), r.end());
+      r.erase(std::unique(r.begin(), r.end()), r.end());
+      nnz += static_cast<Eigen::Index>(r.size());
+    }
+    K_.resize(n, n);
+    K_.resizeNonZeros(nnz);
+    int* outer = K_.outerIndexPtr();
+    int* inner = K_.innerIndexPtr();
+    outer[0] = 0;
+    for (int j = 0; j < n; ++j) {
+      std::copy(rows_of[j].begin(), rows_of[j].end(), inner + outer[j]);
+      outer[j + 1] = outer[j] + static_cast<int>(rows_of[j].size());
+    }
+    rows_.clear();
+    cols_.clear();
+    update_layout(full);  // every entry is in the pattern now
+    transpose_slot_.resize(static_cast<std::size_t>(nnz));
+    for (int j = 0; j < n; ++j)
+      for (int k = outer[j]; k < outer[j + 1]; ++k) transpose_slot_[k] = slot_of(j, inner[k]);
+  }
+
+  Eigen::SparseMatrix<double> K_;
+  std::vector<int> equations_;       // equation numbering the pattern was built for
+  int num_equations_ = 0;
+  std::vector<int> rows_, cols_;     // full (row, col) of each triplet of the last layout
+  std::vector<int> slot_;            // per triplet: index into K_'s values, -1 for a prescribed dof
+  std::vector<int> transpose_slot_;  // per value: the slot of its transposed entry, -1 if none
+};
+
 // The linear solver of the Newton step. The tangent is symmetric while every joint and contact
 // is elastic or sticking (their forces derive from a potential) and unsymmetric once friction
 // slides or damage grows. A symmetric tangent is factorized by sparse LDL^T (AMD ordering),
@@ -23,19 +146,9 @@ namespace femdem {
 // analyses are kept while the sparsity pattern does not change.
 class StaticSolver::TangentSolver {
  public:
-  bool factorize(const Eigen::SparseMatrix<double>& K) {
-    const bool same_pattern = K.nonZeros() == nnz_ && K.rows() == rows_ &&
-                              std::equal(K.outerIndexPtr(), K.outerIndexPtr() + K.outerSize() + 1, outer_.begin()) &&
-                              std::equal(K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros(), inner_.begin());
-    if (!same_pattern) {
-      ldlt_analyzed_ = lu_analyzed_ = false;
-      nnz_ = K.nonZeros();
-      rows_ = K.rows();
-      outer_.assign(K.outerIndexPtr(), K.outerIndexPtr() + K.outerSize() + 1);
-      inner_.assign(K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros());
-    }
-    const Eigen::SparseMatrix<double> Kt = K.transpose();
-    use_ldlt_ = (K - Kt).norm() <= kSymmetryTolerance * K.norm();
+  bool factorize(const Eigen::SparseMatrix<double>& K, bool symmetric, bool new_pattern) {
+    if (new_pattern) ldlt_analyzed_ = lu_analyzed_ = false;
+    use_ldlt_ = symmetric;
     if (use_ldlt_) {
       if (!ldlt_analyzed_) ldlt_.analyzePattern(K);
       ldlt_analyzed_ = true;
@@ -48,22 +161,27 @@ class StaticSolver::TangentSolver {
     lu_.factorize(K);
     return lu_.info() == Eigen::Success;
   }
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) { return use_ldlt_ ? Eigen::VectorXd(ldlt_.solve(b)) : Eigen::VectorXd(lu_.solve(b)); }
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    if (use_ldlt_)
+      x = ldlt_.solve(b);
+    else
+      x = lu_.solve(b);
+  }
 
  private:
-  // Relative Frobenius asymmetry below which the tangent counts as symmetric (round-off of
-  // the Jet-computed element tangents is ~1e-16 relative).
-  static constexpr double kSymmetryTolerance = 1e-12;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
   bool use_ldlt_ = false, ldlt_analyzed_ = false, lu_analyzed_ = false;
-  Eigen::Index nnz_ = -1, rows_ = -1;
-  std::vector<int> outer_, inner_;
 };
 
 StaticSolver::StaticSolver(Assembler& assembler, DofMap& dofs, const ExternalLoads& loads,
                            const StaticSettings& settings)
-    : assembler_(assembler), dofs_(dofs), loads_(loads), settings_(settings), linear_(std::make_unique<TangentSolver>()) {}
+    : assembler_(assembler),
+      dofs_(dofs),
+      loads_(loads),
+      settings_(settings),
+      tangent_(std::make_unique<ReducedTangent>()),
+      linear_(std::make_unique<TangentSolver>()) {}
 
 StaticSolver::~StaticSolver() = default;
 
@@ -74,30 +192,17 @@ StaticSolver::Residual StaticSolver::residual(double t, const Eigen::VectorXd& u
   loads_.evaluate(t, settings_.load_ramp ? t : 1.0, dofs_, f_ext_);
 
   Residual r;
-  const Eigen::VectorXd diff = f_ext_ - f_int_;
-  dofs_.reduce(diff, r.reduced);
-  Eigen::VectorXd ext_red;
-  dofs_.reduce(f_ext_, ext_red);
+  out_of_balance_ = f_ext_ - f_int_;
+  dofs_.reduce(out_of_balance_, r.reduced);
+  dofs_.reduce(f_ext_, ext_red_);
   double reactions2 = 0.0;
-  for (int d : dofs_.prescribed_dofs()) reactions2 += diff[d] * diff[d];
+  for (int d : dofs_.prescribed_dofs()) reactions2 += out_of_balance_[d] * out_of_balance_[d];
   r.norm = r.reduced.norm();
-  r.reference = std::max(ext_red.norm(), std::sqrt(reactions2));
-
-  if (with_tangent) {
-    reduced_triplets_.clear();
-    reduced_triplets_.reserve(triplets_.size());
-    for (const auto& tr : triplets_) {
-      const int i = dofs_.equation(tr.row()), j = dofs_.equation(tr.col());
-      if (i >= 0 && j >= 0) reduced_triplets_.emplace_back(i, j, tr.value());
-    }
-  }
+  r.reference = std::max(ext_red_.norm(), std::sqrt(reactions2));
   return r;
 }
 
 bool StaticSolver::newton(double t, Eigen::VectorXd& u, int& iterations, double& rel_residual) {
-  TangentSolver& solver = *linear_;
-  Eigen::SparseMatrix<double> K(dofs_.num_equations(), dofs_.num_equations());
-
   Residual r = residual(t, u, true);
   static const bool trace = std::getenv("FEMDEM_NEWTON_TRACE") != nullptr;
   for (int it = 0; it <= settings_.max_iterations; ++it) {
@@ -111,33 +216,34 @@ bool StaticSolver::newton(double t, Eigen::VectorXd& u, int& iterations, double&
     if (it == settings_.max_iterations) return false;
     ++iterations;
 
-    K.setFromTriplets(reduced_triplets_.begin(), reduced_triplets_.end());
+    // K_red du = r with the tangent of the last evaluation (the accepted state).
+    const bool new_pattern = tangent_->assemble(triplets_, dofs_);
     ++stats_.factorizations;
-    if (!solver.factorize(K)) {  // singular tangent: a mechanism
+    if (!linear_->factorize(tangent_->matrix(), tangent_->symmetric(kSymmetryTolerance), new_pattern)) {
       if (trace) std::fprintf(stderr, "newton: tangent factorization failed (singular: a mechanism?)\n");
-      return false;
+      return false;  // singular tangent: a mechanism
     }
-    const Eigen::VectorXd du = solver.solve(r.reduced);
-    if (!du.allFinite()) {
+    linear_->solve(r.reduced, du_);
+    if (!du_.allFinite()) {
       if (trace) std::fprintf(stderr, "newton: non-finite Newton step\n");
       return false;
     }
 
     // Backtracking line search on ||r||: full step first (with tangent, the common case).
-    Eigen::VectorXd u_trial = u;
-    dofs_.expand_add(du, u_trial);
-    Residual r_trial = residual(t, u_trial, true);
+    u_trial_ = u;
+    dofs_.expand_add(du_, u_trial_);
+    Residual r_trial = residual(t, u_trial_, true);
     double alpha = 1.0;
     if (settings_.line_search) {
       for (int ls = 0; ls < 6 && !(r_trial.norm < r.norm) && r_trial.norm > 0; ++ls) {
         alpha *= 0.5;
-        u_trial = u;
-        dofs_.expand_add(alpha * du, u_trial);
-        r_trial = residual(t, u_trial, ls == 5);
+        u_trial_ = u;
+        dofs_.expand_add(alpha * du_, u_trial_);
+        r_trial = residual(t, u_trial_, ls == 5);
       }
-      if (alpha < 1.0 && alpha > 0.5 / 32) r_trial = residual(t, u_trial, true);
+      if (alpha < 1.0 && alpha > 0.5 / 32) r_trial = residual(t, u_trial_, true);
     }
-    u = std::move(u_trial);
+    u.swap(u_trial_);
     r = std::move(r_trial);
   }
   return false;

@@ -62,17 +62,23 @@ class StaticSolver {
   Residual residual(double t, const Eigen::VectorXd& u, bool with_tangent);
   bool newton(double t, Eigen::VectorXd& u, int& iterations, double& rel_residual);
 
+  // Relative Frobenius asymmetry ||K - K^T|| / ||K|| below which the tangent counts as
+  // symmetric (round-off of the Jet-computed element tangents is ~1e-16 relative).
+  static constexpr double kSymmetryTolerance = 1e-12;
+
   Assembler& assembler_;
   DofMap& dofs_;
   const ExternalLoads& loads_;
   StaticSettings settings_;
   StaticSolverStats stats_;
-  class TangentSolver;  // sparse LU keeping its column ordering between factorizations
+  class ReducedTangent;  // K_red assembled in place, pattern kept while the layout repeats
+  class TangentSolver;   // sparse LDL^T or LU keeping their symbolic analyses
+  std::unique_ptr<ReducedTangent> tangent_;
   std::unique_ptr<TangentSolver> linear_;
-  // Work storage reused between iterations.
-  Eigen::VectorXd f_int_, f_ext_;
+  // Work storage reused between iterations: forces (full), the tangent of the last evaluation
+  // with tangent (triplets, full dof indices), the Newton step and the trial state.
+  Eigen::VectorXd f_int_, f_ext_, out_of_balance_, ext_red_, du_, u_trial_;
   std::vector<Eigen::Triplet<double>> triplets_;
-  std::vector<Eigen::Triplet<double>> reduced_triplets_;
 };
 
 }  // namespace femdem

@@ -116,11 +116,12 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
   update_candidates_at(x);
   const ContactDetectionOptions& det = options_.detection;
   const std::vector<Aabb> boxes = narrow_phase_boxes(boundary_, x, det);
+  const std::vector<EdgeFrame> frames = boundary_edge_frames(boundary_, x);
 
   std::vector<NodeEdgeContact> found;
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
     found.clear();
-    detect_pair_contacts(boundary_, x, candidates_[c], boxes, det, found);
+    detect_pair_contacts(boundary_, x, frames, candidates_[c], boxes, det, found);
     const InterfaceLaw& law = laws_[candidate_law_[c]];
     for (const NodeEdgeContact& nc : found) {
       const int slave_node = boundary_.nodes[nc.slave].node;

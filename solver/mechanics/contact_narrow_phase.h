@@ -66,11 +66,23 @@ struct NodeEdgeContact {
   double tributary = 0.0; // effective tributary length [m] (reference lengths, see above)
 };
 
+// Current geometry of one boundary edge (x_0, x_1): start a = x_0, direction d = x_1 - x_0,
+// length |d| and outward unit normal n = (d_y, -d_x) / |d| (counter-clockwise boundaries).
+struct EdgeFrame {
+  Vec2 a = Vec2::Zero(), d = Vec2::Zero(), n = Vec2::Zero();
+  double length = 0.0;
+};
+
+// The frames of every boundary edge at positions x, indexed by global edge id. One evaluation
+// computes them once and shares them between all node tests (each edge is visited by many).
+std::vector<EdgeFrame> boundary_edge_frames(const ContactBoundary& boundary, const std::vector<Vec2>& x);
+
 // The master edge of block `master_block` for slave boundary node `slave`, or false when there is
 // none or its gap is not below the activation distance. master_box: the master block's entry of
-// narrow_phase_boxes (nodes outside it are rejected early).
-bool detect_node_contact(const ContactBoundary& boundary, const std::vector<Vec2>& x, int slave, int master_block,
-                         const Aabb& master_box, const ContactDetectionOptions& options, NodeEdgeContact* out);
+// narrow_phase_boxes (nodes outside it are rejected early). frames: boundary_edge_frames(x).
+bool detect_node_contact(const ContactBoundary& boundary, const std::vector<Vec2>& x,
+                         const std::vector<EdgeFrame>& frames, int slave, int master_block, const Aabb& master_box,
+                         const ContactDetectionOptions& options, NodeEdgeContact* out);
 
 // Per block, the current bounding box inflated by the activation distance plus the corner
 // tolerance times the block's longest boundary edge: the early-rejection boxes of the narrow
@@ -80,7 +92,15 @@ std::vector<Aabb> narrow_phase_boxes(const ContactBoundary& boundary, const std:
 
 // Both passes for the pair (a, b): nodes of a against b, then nodes of b against a, appended
 // to `out` in that order (boundary node order within each pass). boxes: per block, inflated by
-// narrow_phase_boxes.
+// narrow_phase_boxes; frames: boundary_edge_frames(x).
+void detect_pair_contacts(const ContactBoundary& boundary, const std::vector<Vec2>& x,
+                          const std::vector<EdgeFrame>& frames, const BlockPair& pair, const std::vector<Aabb>& boxes,
+                          const ContactDetectionOptions& options, std::vector<NodeEdgeContact>& out);
+
+// The same computing the frames themselves (convenient for a single node or pair; an
+// evaluation over many pairs should compute the frames once and use the overloads above).
+bool detect_node_contact(const ContactBoundary& boundary, const std::vector<Vec2>& x, int slave, int master_block,
+                         const Aabb& master_box, const ContactDetectionOptions& options, NodeEdgeContact* out);
 void detect_pair_contacts(const ContactBoundary& boundary, const std::vector<Vec2>& x, const BlockPair& pair,
                           const std::vector<Aabb>& boxes, const ContactDetectionOptions& options,
                           std::vector<NodeEdgeContact>& out);

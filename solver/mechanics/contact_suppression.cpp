@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "mesh/mesh.h"
 
@@ -23,36 +24,53 @@ JointContactSuppression::JointContactSuppression(const Mesh& mesh, const std::ve
   edge_begin_.assign(nb + 1, 0);
   for (int b = 0; b < nb; ++b)
     edge_begin_[b + 1] = edge_begin_[b] + static_cast<int>(mesh.blocks[b].boundary_edges.size());
-  num_edges_ = std::max(1, edge_begin_[nb]);
   const std::size_t ns = mesh.interfaces.size();
   if (!bonded.empty() && bonded.size() != ns)
     throw std::invalid_argument("JointContactSuppression: one bonded flag per interface segment expected");
-  segment_keys_.resize(ns);
-  intact_.assign(ns, 0);
+
+  // The (node, edge) combinations of every segment, then one table entry per distinct one.
+  std::vector<std::vector<std::pair<int, int>>> covers(ns);
   for (std::size_t k = 0; k < ns; ++k) {
     const InterfaceSegment& s = mesh.interfaces[k];
     const int ga = edge_begin_[s.block_a] + s.edge_a, gb = edge_begin_[s.block_b] + s.edge_b;
-    std::vector<std::uint64_t>& keys = segment_keys_[k];
-    if (within(0.0, s.sa0, s.sa1)) keys.push_back(key(s.a0, gb));
-    if (within(1.0, s.sa0, s.sa1)) keys.push_back(key(s.a1, gb));
-    if (within(0.0, s.sb0, s.sb1)) keys.push_back(key(s.b0, ga));
-    if (within(1.0, s.sb0, s.sb1)) keys.push_back(key(s.b1, ga));
-    if (bonded.empty() || bonded[k]) set_intact(static_cast<int>(k), true);
+    if (within(0.0, s.sa0, s.sa1)) covers[k].emplace_back(s.a0, gb);
+    if (within(1.0, s.sa0, s.sa1)) covers[k].emplace_back(s.a1, gb);
+    if (within(0.0, s.sb0, s.sb1)) covers[k].emplace_back(s.b0, ga);
+    if (within(1.0, s.sb0, s.sb1)) covers[k].emplace_back(s.b1, ga);
   }
+  std::vector<std::vector<int>> edges_of_node(mesh.num_nodes());
+  for (const auto& c : covers)
+    for (const auto& [node, edge] : c) {
+      std::vector<int>& list = edges_of_node[node];
+      if (std::find(list.begin(), list.end(), edge) == list.end()) list.push_back(edge);
+    }
+  entry_begin_.assign(mesh.num_nodes() + 1, 0);
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    entry_begin_[n + 1] = entry_begin_[n] + static_cast<int>(edges_of_node[n].size());
+    for (int e : edges_of_node[n]) entries_.push_back({e, 0});
+  }
+  segment_entries_.resize(ns);
+  for (std::size_t k = 0; k < ns; ++k)
+    for (const auto& [node, edge] : covers[k])
+      for (int i = entry_begin_[node]; i < entry_begin_[node + 1]; ++i)
+        if (entries_[i].edge == edge) segment_entries_[k].push_back(i);
+
+  intact_.assign(ns, 0);
+  for (std::size_t k = 0; k < ns; ++k)
+    if (bonded.empty() || bonded[k]) set_intact(static_cast<int>(k), true);
 }
 
 void JointContactSuppression::set_intact(int segment, bool intact) {
   if ((intact_[segment] != 0) == intact) return;
   intact_[segment] = intact ? 1 : 0;
-  for (std::uint64_t k : segment_keys_[segment]) {
-    int& c = count_[k];
-    c += intact ? 1 : -1;
-    if (c == 0) count_.erase(k);
-  }
+  for (int i : segment_entries_[segment]) entries_[i].intact_count += intact ? 1 : -1;
 }
 
 bool JointContactSuppression::operator()(int slave_node, int master_block, int master_local_edge) const {
-  return count_.count(key(slave_node, edge_begin_[master_block] + master_local_edge)) > 0;
+  const int edge = edge_begin_[master_block] + master_local_edge;
+  for (int i = entry_begin_[slave_node]; i < entry_begin_[slave_node + 1]; ++i)
+    if (entries_[i].edge == edge) return entries_[i].intact_count > 0;
+  return false;
 }
 
 }  // namespace femdem

@@ -10,8 +10,6 @@
 // [sb1, sb0] against edge a. Nodes beyond the matched portion (a long edge over two blocks in
 // running bond) stay free to contact other edges.
 #pragma once
-#include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace femdem {
@@ -31,15 +29,18 @@ class JointContactSuppression {
   bool operator()(int slave_node, int master_block, int master_local_edge) const;
 
  private:
-  std::uint64_t key(int slave_node, int global_edge) const {
-    return static_cast<std::uint64_t>(slave_node) * static_cast<std::uint64_t>(num_edges_) +
-           static_cast<std::uint64_t>(global_edge);
-  }
-  std::vector<int> edge_begin_;                       // per block: first global boundary edge
-  int num_edges_ = 0;
-  std::vector<std::vector<std::uint64_t>> segment_keys_;  // (node, edge) combinations per segment
+  // Covered (slave node, global master edge) combinations as a table per slave node: entries
+  // entry_begin_[n] .. entry_begin_[n + 1] list the edges a joint can cover for node n (a few
+  // at most) with the number of intact segments covering each. A lookup scans that short list.
+  struct Entry {
+    int edge;
+    int intact_count;
+  };
+  std::vector<int> edge_begin_;                      // per block: first global boundary edge
+  std::vector<int> entry_begin_;                     // per node: first entry
+  std::vector<Entry> entries_;
+  std::vector<std::vector<int>> segment_entries_;    // entries covered by each segment
   std::vector<char> intact_;
-  std::unordered_map<std::uint64_t, int> count_;      // intact segments covering each combination
 };
 
 }  // namespace femdem
