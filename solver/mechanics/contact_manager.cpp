@@ -133,21 +133,37 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
       // History: the committed anchor carried to the current edge when the contact was already
       // closed in the committed state; a contact that closes now is anchored where it touched.
       // The tributary length is frozen when the contact starts.
+      // Without a committed configuration (the first increment) the anchor is the current
+      // projection: it moves with the node, and the contact carries no tangential traction.
       double xi_anchor = nc.xi;
+      bool anchor_follows_node = true;
       double tributary = nc.tributary;
       const auto it = committed_.find(key(slave_node, nc.master_block));
       if (it != committed_.end()) tributary = it->second.tributary;
       if (it != committed_.end() && it->second.closed) {
         const double carried = anchor_on_edge(it->second, nc.master_edge, x);
-        if (std::isfinite(carried)) xi_anchor = carried;
-      } else if (nc.gap < 0.0) {
+        if (std::isfinite(carried)) {
+          xi_anchor = carried;
+          anchor_follows_node = false;
+        }
+      } else if (nc.gap < 0.0 && !x_committed_.empty()) {
         xi_anchor = touch_anchor(slave_node, me.n0, me.n1, nc.xi, nc.gap);
+        anchor_follows_node = false;
       }
 
       Eigen::Matrix<double, 6, 1> xe;
       xe << x[slave_node], x[me.n0], x[me.n1];
       const double weight = 0.5 * tributary * thickness_;
-      const ContactPointResult r = evaluate_contact_point(xe, xi_anchor, law, weight, K != nullptr);
+      ContactPointResult r = evaluate_contact_point(xe, xi_anchor, law, weight, K != nullptr && !anchor_follows_node);
+      // The kernel holds the anchor fixed. For an anchor that follows the node the tangential
+      // force is zero whatever x is, so the consistent tangent has no tangential stiffness:
+      // it is the tangent of the law without p_t (with p_t, Newton converges only linearly,
+      // ratio ~0.15: 10 iterations instead of 4 on the bridge under gravity).
+      if (K != nullptr && anchor_follows_node) {
+        InterfaceLaw normal_only = law;
+        normal_only.pt = 0.0;
+        r.stiffness = evaluate_contact_point(xe, xi_anchor, normal_only, weight, true).stiffness;
+      }
 
       const int nodes[3] = {slave_node, me.n0, me.n1};
       for (int a = 0; a < 3; ++a) {
