@@ -42,16 +42,23 @@ void print_usage() {
       "       femdem vault <sub> --help           all options, defaults and sources\n");
 }
 
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+// A failed evaluation (diverged run) has no verdict: fulfil_observed, met, stable, cracked and
+// out are null, evaluation_failed true.
 nlohmann::json outcome_json(const vault::ConditionOutcome& o) {
+  const bool f = o.evaluation_failed;
+  auto verdict = [f](bool b) { return f ? nlohmann::json(nullptr) : nlohmann::json(b); };
   return {{"i", o.condition.index}, {"sf", o.condition.sf}, {"h_e", o.condition.he},
           {"type", o.condition.type}, {"fulfil_required", o.condition.fulfil},
-          {"fulfil_observed", o.observed_fulfil}, {"met", o.met},
-          {"kinetic_energy", std::isfinite(o.kinetic_energy) ? nlohmann::json(o.kinetic_energy) : nlohmann::json(nullptr)},
-          {"max_kinetic_energy", std::isfinite(o.max_kinetic_energy) ? nlohmann::json(o.max_kinetic_energy) : nlohmann::json(nullptr)},
-          {"sigma_mx", std::isfinite(o.sigma_mx) ? nlohmann::json(o.sigma_mx) : nlohmann::json(nullptr)},
-          {"sigma_mx_at", {o.sigma_mx_at.x(), o.sigma_mx_at.y()}}, {"stable", o.stable}, {"cracked", o.cracked}, {"out", o.out}, {"early_exit", o.early_exit},
-          {"diverged", o.diverged}, {"end_time", o.end_time}, {"steps", o.steps}, {"time_step", o.time_step},
-          {"wall_seconds", o.wall_seconds}, {"broken_joints", o.broken_joints}, {"triangles", o.triangles}};
+          {"fulfil_observed", f ? nlohmann::json(nullptr) : nlohmann::json(o.observed_fulfil)}, {"met", verdict(o.met)},
+          {"kinetic_energy", finite_or_null(o.kinetic_energy)},
+          {"max_kinetic_energy", finite_or_null(o.max_kinetic_energy)}, {"sigma_mx", finite_or_null(o.sigma_mx)},
+          {"sigma_mx_at", {o.sigma_mx_at.x(), o.sigma_mx_at.y()}}, {"stable", verdict(o.stable)},
+          {"cracked", verdict(o.cracked)}, {"out", finite_or_null(o.out)}, {"early_exit", o.early_exit},
+          {"diverged", o.diverged}, {"evaluation_failed", f}, {"end_time", o.end_time}, {"steps", o.steps},
+          {"time_step", o.time_step}, {"wall_seconds", o.wall_seconds}, {"broken_joints", o.broken_joints},
+          {"triangles", o.triangles}};
 }
 
 int run_conditions(const vault::VaultCliOptions& o) {
@@ -63,9 +70,17 @@ int run_conditions(const vault::VaultCliOptions& o) {
   std::vector<vault::ConditionOutcome> outcomes;
   std::fprintf(stderr, "%2s %5s %6s %4s %4s %4s %12s %12s %13s %10s %6s %8s %7s\n", "i", "SF", "h_e", "type", "req",
                "obs", "E_c [J]", "sigma_mx[MPa]", "at (x, y)", "out", "exit", "t_end", "wall[s]");
+  int failed = 0;
   for (const vault::VaultCondition& c : o.conditions) {
     const vault::ConditionOutcome r = vault::evaluate_condition(c, o.params, o.settings);
     outcomes.push_back(r);
+    if (r.evaluation_failed) {
+      ++failed;
+      std::fprintf(stderr, "%2d %5.2f %6.2f %4d %4d  EVALUATION FAILED: the run diverged at t = %.4g s (%d steps)\n",
+                   c.index, c.sf, c.he, c.type, c.fulfil, r.end_time, r.steps);
+      rows.push_back(outcome_json(r));
+      continue;
+    }
     std::fprintf(stderr, "%2d %5.2f %6.2f %4d %4d %4d %12.4g %12.4g %6.2f,%6.2f %10.3g %6s %8.3f %7.3f\n", c.index,
                  c.sf, c.he, c.type, c.fulfil, r.observed_fulfil, r.kinetic_energy, r.sigma_mx / 1e6,
                  r.sigma_mx_at.x(), r.sigma_mx_at.y(), r.out,
@@ -73,10 +88,12 @@ int run_conditions(const vault::VaultCliOptions& o) {
     rows.push_back(outcome_json(r));
   }
   j["conditions"] = rows;
-  j["f_v"] = vault::vault_objective(outcomes);
-  std::fprintf(stderr, "f_v = ln(sum out_i + 1e-16) = %.6g\n", j["f_v"].get<double>());
+  j["evaluations_failed"] = failed;
+  j["f_v"] = finite_or_null(vault::vault_objective(outcomes));
+  if (failed == 0) std::fprintf(stderr, "f_v = ln(sum out_i + 1e-16) = %.6g\n", j["f_v"].get<double>());
+  else std::fprintf(stderr, "f_v not defined: %d evaluation(s) failed (diverged runs)\n", failed);
   if (!o.json_path.empty()) write_file_atomically(o.json_path, [&](std::ostream& os) { os << j.dump(1) << "\n"; });
-  return kExitOk;
+  return failed == 0 ? kExitOk : kExitFailure;
 }
 
 nlohmann::json identification_json(const vault::VaultIdentificationResult& r, const vault::VaultCliOptions& o) {

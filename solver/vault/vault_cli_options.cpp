@@ -18,7 +18,8 @@ builders::OptionTable vault_cli_option_table(VaultCliOptions& o, VaultSubcommand
   t.add({"rows", "LIST", "Table 5 rows to evaluate, e.g. 1,2,6 (empty: all)", "all six (Section 4.1)",
          [&o]() { return o.rows.empty() ? std::string("all") : o.rows; },
          [&o](const std::string& v) { o.rows = v; }});
-  t.add_positive("safety-factor", s.safety_factor, "F", "fraction of the estimated critical time step", ours);
+  t.add_positive("safety-factor", s.safety_factor, "F", "fraction of the estimated critical time step, in (0, 1]",
+                 ours);
   t.add_positive("sample-interval", s.sample_interval, "S", "time between E_c / sigma_mx samples [s]", ours);
   t.add_choice("stress-measure", s.stress_measure,
                {{"max_compressive", StressMeasure::MaxCompressive}, {"von_mises", StressMeasure::VonMises},
@@ -30,7 +31,7 @@ builders::OptionTable vault_cli_option_table(VaultCliOptions& o, VaultSubcommand
                  "paper Sec. 4.1 (10 J; A09)");
   t.add_positive("sigma-u", s.sigma_u, "PA", "compressive strength sigma_u [Pa]", "paper Table 4");
   t.add_positive("collapse-energy", s.collapse_energy, "J",
-                 "early exit of a stability run once E_c reaches this [J] (0: never)", ours, true);
+                 "early exit of a stability run once E_c reaches this [J] (0: never; else >= stable-energy)", ours, true);
   t.add_bool("early-exit-on-crack", s.early_exit_on_crack, "early exit of a crushing run once sigma_mx >= sigma_u",
              ours);
   t.add_choice("out-rule", s.out_rule, {{"adopted", OutRule::Adopted}, {"literal", OutRule::Literal}},
@@ -72,6 +73,10 @@ void finish_cli_options(VaultCliOptions& o) {
   s.stress_max_over_run = o.stress_time == "max";
   if (o.ft_rule != "c") s.ft = builders::parse_number("ft-rule", o.ft_rule);
   else if (v.ft) s.ft = v.ft;
+  if (!(s.safety_factor <= 1.0))
+    throw std::invalid_argument("--safety-factor: must be in (0, 1] (fraction of the critical time step)");
+  if (s.collapse_energy != 0.0 && s.collapse_energy < s.stable_energy)
+    throw std::invalid_argument("--collapse-energy: must be 0 (no early exit) or >= --stable-energy");
   o.penalties_in_mn = v.penalty_units == builders::VaultOptions::PenaltyUnits::MN;
   o.params = table6_optimum(o.penalties_in_mn);
   if (v.pn) o.params.pn = *v.pn;

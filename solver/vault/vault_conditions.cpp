@@ -8,6 +8,7 @@
 
 #include "analysis/explicit_dynamics.h"
 #include "analysis/simulation.h"
+#include "core/input_error.h"
 #include "core/stress_measures.h"
 #include "identification/objectives.h"
 #include "io/output_frame.h"
@@ -129,6 +130,20 @@ Model build_condition_model(const VaultCondition& condition, const VaultParamete
   return m;
 }
 
+std::string run_settings_problem(const VaultRunSettings& s) {
+  // The model reader's range for the explicit step's fraction of the critical step (model.h):
+  // above 1 the central-difference scheme is outside its stability limit and every run diverges.
+  if (!(s.safety_factor > 0.0 && s.safety_factor <= 1.0))
+    return "safety_factor must be in (0, 1] (fraction of the critical time step), got " +
+           std::to_string(s.safety_factor);
+  // A collapse exit below the stability threshold would stop a run that the threshold calls
+  // stable, and the verdict (E_c >= stable_energy) would contradict the exit.
+  if (s.collapse_energy != 0.0 && !(s.collapse_energy >= s.stable_energy))
+    return "collapse_energy must be 0 (no early exit) or >= stable_energy (" + std::to_string(s.stable_energy) +
+           " J), got " + std::to_string(s.collapse_energy);
+  return "";
+}
+
 double condition_out(const VaultCondition& c, double kinetic_energy, double sigma_mx, const VaultRunSettings& s) {
   const bool unstable = kinetic_energy >= s.stable_energy;
   const bool cracked = sigma_mx >= s.sigma_u;
@@ -145,6 +160,8 @@ double condition_out(const VaultCondition& c, double kinetic_energy, double sigm
 ConditionOutcome evaluate_condition(const VaultCondition& condition, const VaultParameters& params,
                                     const VaultRunSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
+  const std::string problem = run_settings_problem(settings);
+  if (!problem.empty()) throw InputError("vault run settings", "", problem);
   ConditionOutcome out;
   out.condition = condition;
   Simulation sim(build_condition_model(condition, params, settings));
@@ -190,30 +207,47 @@ ConditionOutcome evaluate_condition(const VaultCondition& condition, const Vault
   out.time_step = d.time_step;
   out.broken_joints = sim.assembler.num_broken_joints();
 
-  out.kinetic_energy = d.diverged ? INFINITY : kinetic_energy(mass, v);
+  out.wall_seconds = 0.0;
+  if (d.diverged) {
+    // A non-finite state is a numerical failure, not a physical collapse or crack: no verdict,
+    // no out_i. Eq. 4 over such a set is NaN, which the identification engine counts as a failed
+    // evaluation and replaces by its penalty (identification/batch_evaluator.h).
+    out.evaluation_failed = true;
+    out.kinetic_energy = NAN;
+    out.sigma_mx = NAN;
+    out.stable = false;
+    out.cracked = false;
+    out.observed_fulfil = -1;
+    out.met = false;
+    out.out = NAN;
+    out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+  }
+  out.kinetic_energy = kinetic_energy(mass, v);
   out.max_kinetic_energy = std::max(out.max_kinetic_energy, out.kinetic_energy);
-  if (out.early_exit) out.kinetic_energy = std::max(out.kinetic_energy, settings.collapse_energy);
+  // Only the collapse exit of a stability run stands for E_c >= collapse_energy; a crushing run
+  // stopped at its crack keeps the E_c it had (it may well be at rest).
+  if (out.early_exit && condition.type == 0) out.kinetic_energy = std::max(out.kinetic_energy, settings.collapse_energy);
   if (!settings.stress_max_over_run) {
     out.sigma_mx = final_stress;
     max_triangle = final_triangle;
   }
   if (max_triangle >= 0) out.sigma_mx_at = centroid(sim.mesh, max_triangle);
-  if (d.diverged) out.sigma_mx = INFINITY;
   out.stable = out.kinetic_energy < settings.stable_energy;
   out.cracked = out.sigma_mx >= settings.sigma_u;
   out.observed_fulfil = condition.type == 0 ? (out.stable ? 0 : 1) : (out.cracked ? 1 : 0);
   out.met = out.observed_fulfil == condition.fulfil;
-  // A diverged run is a collapse: its penalty is that of a run stopped at the collapse energy.
-  const double ke = std::isfinite(out.kinetic_energy) ? out.kinetic_energy : settings.collapse_energy;
-  const double sg = std::isfinite(out.sigma_mx) ? out.sigma_mx : 2.0 * settings.sigma_u;
-  out.out = condition_out(condition, ke, sg, settings);
+  out.out = condition_out(condition, out.kinetic_energy, out.sigma_mx, settings);
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 
 double vault_objective(const std::vector<ConditionOutcome>& outcomes) {
   std::vector<double> outs;
-  for (const ConditionOutcome& o : outcomes) outs.push_back(o.out);
+  for (const ConditionOutcome& o : outcomes) {
+    if (o.evaluation_failed) return NAN;  // a failed evaluation, not a value (see evaluate_condition)
+    outs.push_back(o.out);
+  }
   return identification::log_sum_outputs(outs);  // Eq. 4
 }
 

@@ -14,7 +14,10 @@
 //      triangles and samples so far (measure: errata A11).
 //   4. Early exit when the verdict can no longer change: E_c >= `collapse_energy` (a collapse;
 //      the vault cannot come back to rest below 10 J within the run) for a stability condition,
-//      sigma_mx >= sigma_u for a crushing condition (the maximum only grows).
+//      sigma_mx >= sigma_u for a crushing condition (the maximum only grows). The verdict is kept,
+//      but out_i is evaluated at the exit: for a row required stable / intact the violation
+//      measure is truncated at the crossing (docs/vault_study.md, step 4). Only a stability run's
+//      exit raises E_c to collapse_energy.
 //   5. Verdict: type 0: unstable if E_c (at the end, or at the exit) >= 10 J; type 1: cracked if
 //      sigma_mx >= sigma_u = 10 MPa (Table 4). observed_fulfil = 1 for unstable / cracked.
 //   6. Penalty out_i >= 0 (errata E15, adopted completion of the printed rules):
@@ -119,7 +122,9 @@ struct ConditionOutcome {
   bool met = false;                 // observed_fulfil == condition.fulfil
   double out = 0.0;                 // out_i >= 0 (step 6 above)
   bool early_exit = false;
-  bool diverged = false;            // non-finite state (counted as a collapse)
+  bool diverged = false;            // non-finite state of the explicit run
+  bool evaluation_failed = false;   // = diverged: no verdict; E_c, sigma_mx, out are NaN,
+                                    //   stable/cracked/met false, observed_fulfil -1
   double end_time = 0.0;            // [s] simulated
   int steps = 0;
   double time_step = 0.0;           // [s]
@@ -128,8 +133,13 @@ struct ConditionOutcome {
   int triangles = 0;
 };
 
+// Why `settings` cannot be run ("" when they can): safety_factor outside (0, 1], or a
+// collapse_energy that is neither 0 (off) nor >= stable_energy.
+std::string run_settings_problem(const VaultRunSettings& settings);
+
 // Steps 1-6 for one condition. Throws femdem::InputError / std::invalid_argument for inconsistent
-// settings (a builder or model-reader error).
+// settings (run_settings_problem, a builder or model-reader error). A diverged run is returned
+// as a failed evaluation (evaluation_failed), never as a collapse or a crack.
 ConditionOutcome evaluate_condition(const VaultCondition& condition, const VaultParameters& params,
                                     const VaultRunSettings& settings);
 
@@ -140,7 +150,8 @@ double block_stress_measure(StressMeasure m, const std::array<double, 3>& stress
 double condition_out(const VaultCondition& condition, double kinetic_energy, double sigma_mx,
                      const VaultRunSettings& settings);
 
-// Eq. 4 over the outcomes: ln(sum out_i + 1e-16).
+// Eq. 4 over the outcomes: ln(sum out_i + 1e-16); NaN if any evaluation failed (the GA's
+// objective then counts as failed and gets the engine's penalty).
 double vault_objective(const std::vector<ConditionOutcome>& outcomes);
 
 // Step 1 alone: the model of one condition with the trial parameters (not run).

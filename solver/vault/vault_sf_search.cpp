@@ -2,6 +2,8 @@
 #include "vault/vault_sf_search.h"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 namespace femdem::vault {
 
@@ -15,7 +17,12 @@ SfSearchResult failure_safety_factor(double he, FailureCriterion criterion, cons
   const int type = criterion == FailureCriterion::Stability ? 0 : 1;
   auto fails = [&](double sf) {
     ++r.runs;
-    return evaluate_condition(VaultCondition{0, sf, he, type, 1}, params, settings).observed_fulfil == 1;
+    const ConditionOutcome o = evaluate_condition(VaultCondition{0, sf, he, type, 1}, params, settings);
+    // A diverged run says nothing about failure: the search cannot go on (not counted as failed).
+    if (o.evaluation_failed)
+      throw std::runtime_error("vault sf: the run at SF = " + std::to_string(sf) + ", h_e = " + std::to_string(he) +
+                               " m diverged (evaluation failed; try a smaller --safety-factor or --time-step)");
+    return o.observed_fulfil == 1;
   };
   double lo = 0.0, hi = search.sf_max;
   if (fails(lo)) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "core/input_error.h"
+#include "identification/batch_evaluator.h"
 #include "identification/objectives.h"
 #include "vault/vault_conditions.h"
 #include "vault/vault_identification.h"
@@ -71,6 +73,50 @@ TEST(VaultObjective, Eq4IsTheLogOfTheSumPlusEpsilon) {
   o[2].out = 3e-5;
   o[4].out = 1e-6;
   EXPECT_DOUBLE_EQ(vault_objective(o), std::log(3e-5 + 1e-6 + 1e-16));
+}
+
+TEST(VaultRunSettings, SafetyFactorAndCollapseEnergyAreChecked) {
+  VaultRunSettings s;
+  EXPECT_EQ(run_settings_problem(s), "");  // the defaults: 0.5, 100 J >= 10 J
+  s.safety_factor = 1.0;                   // the stability limit itself is allowed (model.h)
+  EXPECT_EQ(run_settings_problem(s), "");
+  s.safety_factor = 2.0;  // beyond the central-difference stability limit
+  EXPECT_NE(run_settings_problem(s).find("safety_factor"), std::string::npos);
+  const VaultCondition row1 = table5_conditions(Table5Reading::Adopted)[0];
+  EXPECT_THROW(evaluate_condition(row1, table6_optimum(), s), InputError);  // before any run
+  s.safety_factor = 0.0;
+  EXPECT_NE(run_settings_problem(s), "");
+  s = VaultRunSettings{};
+  s.collapse_energy = 5.0;  // below stable_energy = 10 J: exit at 5 J but "stable"
+  EXPECT_NE(run_settings_problem(s).find("collapse_energy"), std::string::npos);
+  EXPECT_THROW(evaluate_condition(row1, table6_optimum(), s), InputError);
+  s.collapse_energy = 0.0;  // off
+  EXPECT_EQ(run_settings_problem(s), "");
+  s.collapse_energy = s.stable_energy;
+  EXPECT_EQ(run_settings_problem(s), "");
+}
+
+TEST(VaultObjective, AFailedEvaluationIsNotAValueAndGetsTheEnginePenalty) {
+  ConditionOutcome ok, failed;
+  ok.out = 1e-3;
+  failed.evaluation_failed = true;
+  failed.out = 0.0;  // whatever out says, a failed run has no penalty of its own
+  EXPECT_TRUE(std::isnan(vault_objective({ok, failed})));
+  EXPECT_DOUBLE_EQ(vault_objective({ok}), std::log(1e-3 + 1e-16));
+  // The GA's adapter counts a NaN objective as a failed evaluation (batch_evaluator.h), which
+  // the evaluator replaces by its penalty.
+  const identification::Objective f =
+      identification::make_objective([&](const std::vector<double>&) { return vault_objective({ok, failed}); });
+  double value = 0.0;
+  EXPECT_FALSE(f({1.0}, &value));
+  identification::BatchEvaluator eval(f, 1);
+  std::vector<double> values;
+  std::vector<char> failures;
+  eval.evaluate({{1.0}}, &values, &failures);
+  ASSERT_EQ(values.size(), 1u);
+  EXPECT_EQ(values[0], identification::kDefaultPenalty);
+  EXPECT_EQ(failures[0], 1);
+  EXPECT_EQ(eval.stats().failures, 1);
 }
 
 TEST(VaultGaUnits, Table6BoxAndConversionToSi) {
