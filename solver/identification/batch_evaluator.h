@@ -53,12 +53,14 @@ class BatchEvaluator {
   double penalty() const { return penalty_; }
 
  private:
+  // The bit pattern of a point with its hash, computed once per point and batch.
   struct Key {
     std::vector<std::uint64_t> bits;
+    std::size_t hash = 0;
     bool operator==(const Key& o) const { return bits == o.bits; }
   };
   struct KeyHash {
-    std::size_t operator()(const Key& k) const;
+    std::size_t operator()(const Key& k) const { return k.hash; }
   };
   struct Entry {
     double value = 0.0;

@@ -181,7 +181,10 @@ IdentificationReport run_identification(const IdentificationProblem& problem, st
       for (std::size_t i = 0; i < d.size(); ++i) (*r)[i] = (d[i] - data.measured[i]) / sigma[i];
       return true;
     };
-    rep.refinement = refine_least_squares(ls, rep.ga.best_x, problem.refinement);
+    // The Jacobian's model runs go on as many threads as the GA's evaluations.
+    RefinementOptions ro = problem.refinement;
+    ro.diff.threads = rep.ga.threads;
+    rep.refinement = refine_least_squares(ls, rep.ga.best_x, ro);
     rep.refined = true;
     note("refinement: " + rep.refinement.brief_report);
     if (rep.refinement.usable) {
@@ -191,7 +194,7 @@ IdentificationReport run_identification(const IdentificationProblem& problem, st
       note("refinement: not usable (" + rep.refinement.message + "); the estimate is the GA's best point");
     }
     UncertaintyOptions uo = problem.uncertainty;
-    uo.diff = problem.refinement.diff;
+    uo.diff = ro.diff;
     uo.residuals_scaled_by_noise = !data.sigma.empty();
     rep.uncertainty = estimate_uncertainty(ls, rep.estimate, uo);
     if (!rep.uncertainty.message.empty()) note("uncertainty: " + rep.uncertainty.message);

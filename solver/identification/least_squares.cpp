@@ -1,11 +1,12 @@
-// The scaled residual functor and its numeric-differentiation wrapper (see least_squares.h).
+// The scaled residuals and their parallel numeric-differentiation cost function (least_squares.h).
 #include "identification/least_squares.h"
 
-#include <ceres/dynamic_numeric_diff_cost_function.h>
 #include <glog/logging.h>
 
 #include <cmath>
 #include <mutex>
+
+#include "identification/parallel_numeric_diff.h"
 
 namespace femdem::identification {
 
@@ -21,30 +22,18 @@ const char* to_string(DiffMethod m) {
 namespace {
 
 // r(z) = residuals(z * x_ref); false if the model fails, returns the wrong count, or a NaN.
-struct ScaledResidual {
-  const LeastSquaresProblem* problem;
-  bool operator()(double const* const* z, double* r) const {
-    const std::size_t n = problem->scale.size();
-    std::vector<double> x(n);
-    for (std::size_t k = 0; k < n; ++k) x[k] = z[0][k] * problem->scale[k];
-    std::vector<double> res;
-    if (!problem->residuals(x, &res)) return false;
-    if (static_cast<int>(res.size()) != problem->num_residuals) return false;
-    for (std::size_t i = 0; i < res.size(); ++i) {
-      if (!std::isfinite(res[i])) return false;
-      r[i] = res[i];
-    }
-    return true;
+bool scaled_residuals(const LeastSquaresProblem& problem, const double* z, double* r) {
+  const std::size_t n = problem.scale.size();
+  std::vector<double> x(n);
+  for (std::size_t k = 0; k < n; ++k) x[k] = z[k] * problem.scale[k];
+  std::vector<double> res;
+  if (!problem.residuals(x, &res)) return false;
+  if (static_cast<int>(res.size()) != problem.num_residuals) return false;
+  for (std::size_t i = 0; i < res.size(); ++i) {
+    if (!std::isfinite(res[i])) return false;
+    r[i] = res[i];
   }
-};
-
-template <ceres::NumericDiffMethodType kMethod>
-std::unique_ptr<ceres::CostFunction> make(const LeastSquaresProblem& problem, const ceres::NumericDiffOptions& o) {
-  auto cost = std::make_unique<ceres::DynamicNumericDiffCostFunction<ScaledResidual, kMethod>>(
-      new ScaledResidual{&problem}, ceres::TAKE_OWNERSHIP, o);
-  cost->AddParameterBlock(static_cast<int>(problem.scale.size()));
-  cost->SetNumResiduals(problem.num_residuals);
-  return cost;
+  return true;
 }
 
 }  // namespace
@@ -61,12 +50,10 @@ std::unique_ptr<ceres::CostFunction> make_scaled_cost_function(const LeastSquare
   o.relative_step_size = diff.relative_step;
   // Ridders keeps Ceres' own settings (initial relative step 1e-2, shrink factor 2, up to 10
   // extrapolations, stop at an estimated error of 1e-12).
-  switch (diff.method) {
-    case DiffMethod::Central: return make<ceres::CENTRAL>(problem, o);
-    case DiffMethod::Ridders: return make<ceres::RIDDERS>(problem, o);
-    case DiffMethod::Forward: return make<ceres::FORWARD>(problem, o);
-  }
-  return nullptr;
+  const LeastSquaresProblem* p = &problem;
+  return std::make_unique<ParallelNumericDiffCostFunction>(
+      [p](const double* z, double* r) { return scaled_residuals(*p, z, r); }, static_cast<int>(problem.scale.size()),
+      problem.num_residuals, diff.method, o, diff.threads);
 }
 
 }  // namespace femdem::identification

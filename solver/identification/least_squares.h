@@ -5,8 +5,11 @@
 // parameter in the problem file), so that E ~ 3e10 Pa and nu ~ 0.15 take comparable steps and
 // the numeric-differentiation step is relative to 1.
 //
-// Numeric differentiation (NumericDiffOptions), the simulator being wrapped, not templated:
-//   central  (default) r'(z) ~ (r(z + h) - r(z - h)) / 2h, h = relative_step * |z| (z ~ 1).
+// Numeric differentiation (ceres::NumericDiffOptions; the simulator is wrapped, not templated),
+// with the model runs of a Jacobian on a thread pool (parallel_numeric_diff.h: same schemes and
+// arithmetic as Ceres' DynamicNumericDiffCostFunction, bit-identical for any thread count):
+//   central  (default) r'(z) ~ (r(z + h) - r(z - h)) / 2h, h = max(sqrt(eps), relative_step |z|)
+//            (z ~ 1; eps the machine epsilon).
 //            Error ~ h^2 |r'''| / 6 + eps_r / h, smallest at h ~ (3 eps_r / |r'''|)^(1/3), eps_r the
 //            residual's own noise. A FemDem run is an iterative solve (Newton tolerance ~1e-8
 //            relative, or an explicit transient), so eps_r ~ 1e-10..1e-8 of r and h ~ 1e-4..1e-3;
@@ -14,7 +17,8 @@
 //            analytic models. Ceres' own default 1e-6 would amplify solver noise 100-fold.
 //   ridders  Richardson extrapolation of shrinking central differences (Ridders 1982, Adv. Eng.
 //            Software 4(2)), several evaluations per column with an error estimate: for smooth,
-//            cheap, noise-free models where full accuracy matters.
+//            cheap, noise-free models where full accuracy matters. Ceres' settings: initial step
+//            max(1e-2, 1e-2 |z|) x 2^5, shrink factor 2, up to 10 extrapolations, stop at 1e-12.
 //   forward  one-sided, half the cost of central, first-order accurate: for expensive models
 //            when the GA's point is far from the optimum.
 // Central differences step outside the bounds by h near a bound: the model must accept
@@ -46,6 +50,10 @@ const char* to_string(DiffMethod m);
 struct DiffOptions {
   DiffMethod method = DiffMethod::Central;
   double relative_step = 1e-4;  // see the header comment
+  // Threads for the model runs of one Jacobian (ThreadPool: 0 = all cores). Above 1 the
+  // problem's residuals function is called concurrently. run_identification sets it to the
+  // GA's thread count.
+  int threads = 1;
 };
 
 // Ceres 2.1 logs through glog, and without google::InitGoogleLogging glog writes to stderr; even
@@ -56,8 +64,8 @@ struct DiffOptions {
 void silence_ceres_logging();
 
 // A Ceres cost function of the single parameter block z (size n = scale.size()) with
-// problem.num_residuals residuals: ceres::DynamicNumericDiffCostFunction around the problem.
-// The problem must outlive the cost function.
+// problem.num_residuals residuals: a ParallelNumericDiffCostFunction around the problem, on
+// diff.threads threads. The problem must outlive the cost function.
 std::unique_ptr<ceres::CostFunction> make_scaled_cost_function(const LeastSquaresProblem& problem,
                                                                const DiffOptions& diff);
 

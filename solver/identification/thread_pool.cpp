@@ -1,13 +1,34 @@
-// ThreadPool: workers sleep on a condition variable between jobs; within a job every thread
-// (caller included) repeatedly claims the next unclaimed index under the mutex. The claim costs
-// one lock per index, negligible next to a forward simulation (see bench_identification).
+// ThreadPool (thread_pool.h): indices are claimed with an atomic counter; joining and leaving a
+// job take the mutex once per worker and job; idle threads poll before they block.
 #include "identification/thread_pool.h"
 
 #include <algorithm>
 
 namespace femdem::identification {
 
-ThreadPool::ThreadPool(int threads) {
+namespace {
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();  // tells the core this is a spin loop (frees resources for its sibling)
+#endif
+}
+
+// Polls ready() until it holds or `spin` has passed; returns its last value.
+template <class Ready>
+bool poll_for(std::chrono::microseconds spin, const Ready& ready) {
+  if (spin.count() <= 0) return ready();
+  const auto until = std::chrono::steady_clock::now() + spin;
+  for (unsigned k = 1;; ++k) {
+    if (ready()) return true;
+    if (k % 64 == 0 && std::chrono::steady_clock::now() >= until) return ready();
+    cpu_relax();
+  }
+}
+
+}  // namespace
+
+ThreadPool::ThreadPool(int threads, std::chrono::microseconds spin) : spin_(spin) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   size_ = threads;
   workers_.reserve(static_cast<std::size_t>(threads - 1));
@@ -18,6 +39,7 @@ ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
+    stopping_ = true;
   }
   wake_.notify_all();
   for (std::thread& w : workers_) w.join();
@@ -25,12 +47,8 @@ ThreadPool::~ThreadPool() {
 
 void ThreadPool::run_tasks() {
   for (;;) {
-    int i;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (next_index_ >= job_size_) return;
-      i = next_index_++;
-    }
+    const int i = next_index_.fetch_add(1);
+    if (i >= job_size_) return;
     try {
       (*job_)(i);
     } catch (...) {
@@ -43,19 +61,26 @@ void ThreadPool::run_tasks() {
 void ThreadPool::worker_loop() {
   std::uint64_t seen = 0;
   for (;;) {
+    poll_for(spin_, [&] { return job_id_.load() != seen || stopping_.load(); });
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || job_id_ != seen; });
+      if (!stop_ && job_id_.load() == seen) {
+        ++sleeping_workers_;
+        wake_.wait(lock, [&] { return stop_ || job_id_.load() != seen; });
+        --sleeping_workers_;
+      }
       if (stop_) return;
-      seen = job_id_;
-      ++busy_workers_;
+      seen = job_id_.load();
+      if (job_ == nullptr) continue;  // woke after that job was over
+      busy_workers_.fetch_add(1);
     }
     run_tasks();
+    bool notify = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      --busy_workers_;
+      notify = busy_workers_.fetch_sub(1) == 1 && caller_sleeping_;
     }
-    done_.notify_one();
+    if (notify) done_.notify_one();
   }
 }
 
@@ -65,25 +90,34 @@ void ThreadPool::parallel_for(int n, const std::function<void(int)>& fn) {
     for (int i = 0; i < n; ++i) fn(i);
     return;
   }
+  bool wake = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &fn;
     job_size_ = n;
     next_index_ = 0;
     error_ = nullptr;
-    ++job_id_;
+    job_id_.fetch_add(1);
+    wake = sleeping_workers_ > 0;  // polling workers see job_id_ change by themselves
   }
-  wake_.notify_all();
+  if (wake) wake_.notify_all();
   run_tasks();
+
+  // All indices are claimed once run_tasks returns; wait for workers still running theirs.
+  // A worker that wakes after the job is closed finds job_ null and leaves at once.
+  poll_for(spin_, [&] { return busy_workers_.load() == 0; });
   std::exception_ptr error;
   {
-    // All indices are claimed once run_tasks returns; wait for workers still running theirs.
-    // A worker that wakes late finds no index left and leaves at once.
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return busy_workers_ == 0; });
+    if (busy_workers_.load() != 0) {
+      caller_sleeping_ = true;
+      done_.wait(lock, [&] { return busy_workers_.load() == 0; });
+      caller_sleeping_ = false;
+    }
     job_ = nullptr;
     job_size_ = 0;
     error = error_;
+    error_ = nullptr;
   }
   if (error) std::rethrow_exception(error);
 }

@@ -5,6 +5,7 @@ femdem_add_gtest(NAME test_identification LABEL unit SOURCES
   test_ga_operators.cpp
   test_ga_run.cpp
   test_objectives_noise.cpp
+  test_parallel_numeric_diff.cpp
   test_problem_reader.cpp
   test_refinement.cpp
   test_timed_forward_model.cpp)
