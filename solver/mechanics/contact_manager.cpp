@@ -136,9 +136,9 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
 
       // History: the committed anchor carried to the current edge when the contact was already
       // closed in the committed state; a contact that closes now is anchored where it touched.
-      // The tributary length is frozen when the contact starts. Otherwise (not penetrating, or a
-      // carried anchor on another boundary loop) the anchor is the current projection: it moves
-      // with the node, and the contact carries no tangential traction.
+      // The tributary length is frozen when the contact starts.
+      // Without a committed configuration (the first increment) the anchor is the current
+      // projection: it moves with the node, and the contact carries no tangential traction.
       double xi_anchor = nc.xi;
       bool anchor_follows_node = true;
       double tributary = nc.tributary;
@@ -150,7 +150,7 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
           xi_anchor = carried;
           anchor_follows_node = false;
         }
-      } else if (nc.gap < 0.0) {
+      } else if (nc.gap < 0.0 && !x_committed_.empty()) {
         xi_anchor = touch_anchor(slave_node, me.n0, me.n1, nc.xi, nc.gap);
         anchor_follows_node = false;
       }
