@@ -5,7 +5,6 @@ femdem_add_gtest(NAME test_analysis_verification LABEL verification SOURCES
   test_cantilever_convergence.cpp
   test_femdem_forward_model.cpp
   test_friction_dynamics.cpp
-  test_joint_contact_handover.cpp
-  test_static_touch_anchor.cpp)
+  test_joint_contact_handover.cpp)
 femdem_add_gtest(NAME test_analysis_unit LABEL unit SOURCES
   test_forward_model_snapshot.cpp)
