@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "identification/benchmark_functions.h"
 #include "identification/genetic_algorithm.h"
@@ -17,6 +19,32 @@ namespace femdem::identification {
 namespace {
 
 Bounds box(int n, double lo, double hi) { return Bounds{std::vector<double>(n, lo), std::vector<double>(n, hi)}; }
+
+// GA options of a small single-threaded test run (the other options keep MATLAB's defaults).
+GaOptions test_options(std::vector<int> population_sizes, int max_generations, std::uint64_t seed) {
+  GaOptions o;
+  o.population_sizes = std::move(population_sizes);
+  o.max_generations = max_generations;
+  o.seed = seed;
+  o.threads = 1;
+  return o;
+}
+
+// The gene values of generation 0 and the population of generation 1 of one GA run on the
+// sphere (run twice, with max_generations 0 and 1: the same seed draws the same generation 0).
+struct FirstGeneration {
+  std::set<double> initial_genes;
+  std::vector<std::vector<double>> population;
+};
+FirstGeneration first_generation(GaOptions o, const Bounds& b) {
+  o.max_generations = 0;
+  const GaResult initial = run_ga(make_objective(sphere), b, o);
+  o.max_generations = 1;
+  FirstGeneration g;
+  for (const auto& x : initial.final_population) g.initial_genes.insert(x.begin(), x.end());
+  g.population = run_ga(make_objective(sphere), b, o).final_population;
+  return g;
+}
 
 TEST(GaOptions, MatlabDefaults) {
   const GaOptions o3 = resolve_ga_options(GaOptions{}, 3);
@@ -32,11 +60,7 @@ TEST(GaOptions, MatlabDefaults) {
 }
 
 TEST(Ga, EliteKeepsTheBestValueMonotoneAndIsNotReevaluated) {
-  GaOptions o;
-  o.population_sizes = {20};  // default elite: ceil(0.05 * 20) = 1
-  o.max_generations = 30;
-  o.seed = 11;
-  o.threads = 1;
+  const GaOptions o = test_options({20}, 30, 11);  // default elite: ceil(0.05 * 20) = 1
   const GaResult r = run_ga(make_objective(rastrigin), box(3, -5.12, 5.12), o);
   ASSERT_EQ(r.history.size(), 31u);
   EXPECT_EQ(r.history[0].evaluations, 20);
@@ -51,37 +75,21 @@ TEST(Ga, EliteKeepsTheBestValueMonotoneAndIsNotReevaluated) {
 
 TEST(Ga, CrossoverFractionOneNeverCreatesNewGeneValues) {
   // Scattered crossover only copies genes; with crossover_fraction = 1 there are no mutants, so
-  // every gene of the last population is one of the initial population's values.
-  GaOptions o;
-  o.population_sizes = {12};
+  // every gene of the next population is one of the initial population's values.
+  GaOptions o = test_options({12}, 1, 4);
   o.crossover_fraction = 1.0;
-  o.max_generations = 1;
-  o.seed = 4;
-  o.threads = 1;
-  const GaResult first = run_ga(make_objective(sphere), box(2, -1, 1), o);  // generation 0 and 1
-  o.max_generations = 0;
-  const GaResult initial = run_ga(make_objective(sphere), box(2, -1, 1), o);  // the same draws
-  std::set<double> genes;
-  for (const auto& x : initial.final_population) genes.insert(x.begin(), x.end());
-  for (const auto& x : first.final_population)
-    for (double v : x) EXPECT_EQ(genes.count(v), 1u);
+  const FirstGeneration g = first_generation(o, box(2, -1, 1));
+  for (const auto& x : g.population)
+    for (double v : x) EXPECT_EQ(g.initial_genes.count(v), 1u);
 }
 
 TEST(Ga, CrossoverFractionZeroMakesOnlyMutants) {
-  GaOptions o;
-  o.population_sizes = {12};
+  GaOptions o = test_options({12}, 1, 4);
   o.crossover_fraction = 0.0;
   o.elite_count = 0;
-  o.max_generations = 1;
-  o.seed = 4;
-  o.threads = 1;
-  const GaResult first = run_ga(make_objective(sphere), box(2, -1, 1), o);
-  o.max_generations = 0;
-  const GaResult initial = run_ga(make_objective(sphere), box(2, -1, 1), o);
-  std::set<double> genes;
-  for (const auto& x : initial.final_population) genes.insert(x.begin(), x.end());
-  for (const auto& x : first.final_population)  // a mutant moves every coordinate
-    for (double v : x) EXPECT_EQ(genes.count(v), 0u);
+  const FirstGeneration g = first_generation(o, box(2, -1, 1));
+  for (const auto& x : g.population)  // a mutant moves every coordinate
+    for (double v : x) EXPECT_EQ(g.initial_genes.count(v), 0u);
 }
 
 TEST(Ga, StopsOnStallAfterMaxStallGenerationsOfAConstantObjective) {
@@ -133,10 +141,7 @@ TEST(Ga, MaxGenerationsDefaultIsHundredTimesTheVariables) {
 }
 
 TEST(Ga, OnePopulationLogsThatMigrationDoesNothing) {
-  GaOptions o;
-  o.population_sizes = {10};
-  o.max_generations = 2;
-  o.threads = 1;
+  const GaOptions o = test_options({10}, 2, 0);
   std::vector<std::string> lines;
   run_ga(make_objective(sphere), box(2, -1, 1), o, {}, [&](const std::string& s) { lines.push_back(s); });
   bool found = false;
@@ -148,14 +153,10 @@ TEST(Ga, MigrationMovesIndividualsBetweenSubPopulations) {
   // Sub-population 0 starts as ten copies of one point; with crossover only (no mutation) it can
   // change only by receiving migrants from sub-population 1.
   auto run = [](double fraction) {
-    GaOptions o;
-    o.population_sizes = {10, 10};
+    GaOptions o = test_options({10, 10}, 3, 9);
     o.crossover_fraction = 1.0;
     o.migration_fraction = fraction;
     o.migration_interval = 1;
-    o.max_generations = 3;
-    o.seed = 9;
-    o.threads = 1;
     o.initial_individuals.assign(10, std::vector<double>{0.9, 0.9});
     const GaResult r = run_ga(make_objective(sphere), Bounds{{-1, -1}, {1, 1}}, o);
     int changed = 0;
@@ -167,10 +168,7 @@ TEST(Ga, MigrationMovesIndividualsBetweenSubPopulations) {
 }
 
 TEST(Ga, FailedEvaluationsGetThePenaltyAndTheRunContinues) {
-  GaOptions o;
-  o.population_sizes = {20};
-  o.max_generations = 20;
-  o.seed = 5;
+  GaOptions o = test_options({20}, 20, 5);
   o.threads = 2;
   o.penalty = 1e6;
   // Half of the box fails (as a simulation without equilibrium would), a corner throws.
@@ -200,11 +198,8 @@ TEST(Ga, SameSeedGivesBitIdenticalHistoriesForOneAndTwoThreads) {
   std::string csv[2];
   std::vector<GenerationRecord> hist[2];
   for (int t = 0; t < 2; ++t) {
-    GaOptions o;
-    o.population_sizes = {16, 8};
+    GaOptions o = test_options({16, 8}, 25, 77);
     o.migration_interval = 5;
-    o.max_generations = 25;
-    o.seed = 77;
     o.threads = t + 1;
     const GaResult r = run_ga(f, box(3, -5, 5), o);
     hist[t] = r.history;

@@ -1,5 +1,6 @@
 // Shared helpers of the io tests: a hand-built three-block mesh with a T-junction, a frame on
-// it with hand-checkable values, a scratch directory, and small CSV / XML text readers.
+// it with hand-checkable values, a scratch directory, the fixture of the writer tests that
+// combines them, and small CSV / XML text readers.
 #pragma once
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -111,6 +112,15 @@ class ScratchDir {
 
  private:
   std::filesystem::path path_;
+};
+
+// The setting of most writer tests: a scratch directory, the three-block mesh and its frame.
+// A test suite uses it as `using CsvWriter = test::ThreeBlockWriterTest;` and TEST_F.
+class ThreeBlockWriterTest : public ::testing::Test {
+ protected:
+  ScratchDir dir;
+  Mesh mesh = three_block_mesh();
+  OutputFrame frame = three_block_frame();
 };
 
 inline std::string read_text(const std::filesystem::path& p) {

@@ -21,9 +21,10 @@ namespace {
 
 using test::parse_double;
 using test::read_csv;
-using test::ScratchDir;
 
 const OutputSource kSource{"Three blocks\nsecond line", "models/three.json"};
+
+using CsvWriter = test::ThreeBlockWriterTest;
 
 // True if some comment line contains `text`.
 bool has_comment(const test::CsvFile& csv, const std::string& text) {
@@ -33,10 +34,7 @@ bool has_comment(const test::CsvFile& csv, const std::string& text) {
   return false;
 }
 
-TEST(CsvWriter, NodalTableRoundTripsExactly) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  const OutputFrame frame = test::three_block_frame();
+TEST_F(CsvWriter, NodalTableRoundTripsExactly) {
   write_nodal_csv(dir.path() / "nodes.csv", mesh, frame, kSource);
   const test::CsvFile csv = read_csv(dir.path() / "nodes.csv");
 
@@ -62,10 +60,7 @@ TEST(CsvWriter, NodalTableRoundTripsExactly) {
   }
 }
 
-TEST(CsvWriter, NodalTableWithoutVelocitiesHasNoVelocityColumns) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  OutputFrame frame = test::three_block_frame();
+TEST_F(CsvWriter, NodalTableWithoutVelocitiesHasNoVelocityColumns) {
   frame.velocity.clear();
   write_nodal_csv(dir.path() / "nodes.csv", mesh, frame, kSource);
   const test::CsvFile csv = read_csv(dir.path() / "nodes.csv");
@@ -75,10 +70,7 @@ TEST(CsvWriter, NodalTableWithoutVelocitiesHasNoVelocityColumns) {
   EXPECT_EQ(csv.rows[2][4], "0.02");  // shortest exact form, not 0.020000000000000000416
 }
 
-TEST(CsvWriter, ElementTableCarriesStressesAndTheirMeasures) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  OutputFrame frame = test::three_block_frame();
+TEST_F(CsvWriter, ElementTableCarriesStressesAndTheirMeasures) {
   frame.stress_zz = {0.0, 0.0, -3e6, 0.0, 0.0, 1e6};  // triangle 2: 3D hydrostatic
   write_element_csv(dir.path() / "elements.csv", mesh, frame, kSource);
   const test::CsvFile csv = read_csv(dir.path() / "elements.csv");
@@ -107,10 +99,8 @@ TEST(CsvWriter, ElementTableCarriesStressesAndTheirMeasures) {
   EXPECT_NEAR(parse_double(csv.rows[5][11]), 4e6, 1e-8);              // {5, 1, 1} MPa: 5 - 1
 }
 
-TEST(CsvWriter, ElementTableWithoutOutOfPlaneStressUsesZero) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  const OutputFrame frame = test::three_block_frame();  // stress_zz empty: plane stress
+TEST_F(CsvWriter, ElementTableWithoutOutOfPlaneStressUsesZero) {
+  // The fixture frame has no stress_zz: plane stress.
   write_element_csv(dir.path() / "elements.csv", mesh, frame, kSource);
   const test::CsvFile csv = read_csv(dir.path() / "elements.csv");
   ASSERT_EQ(csv.rows.size(), 6u);
@@ -118,10 +108,7 @@ TEST(CsvWriter, ElementTableWithoutOutOfPlaneStressUsesZero) {
   EXPECT_NEAR(parse_double(csv.rows[2][11]), 3e6, 1e-8);  // {-3, -3, 0} MPa: tresca = 0 - (-3)
 }
 
-TEST(CsvWriter, InterfaceTableRoundTripsExactly) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  const OutputFrame frame = test::three_block_frame();
+TEST_F(CsvWriter, InterfaceTableRoundTripsExactly) {
   write_interface_csv(dir.path() / "interfaces.csv", mesh, frame, kSource);
   const test::CsvFile csv = read_csv(dir.path() / "interfaces.csv");
   EXPECT_EQ(csv.header, (std::vector<std::string>{"segment", "block_a", "block_b", "opening", "slip", "tn", "ts",
@@ -146,8 +133,7 @@ TEST(CsvWriter, InterfaceTableRoundTripsExactly) {
   EXPECT_EQ(csv.rows[2][8], "3");  // FailureMode::Mixed
 }
 
-TEST(CsvWriter, TableRoundTripsHardNumbersExactly) {
-  ScratchDir dir;
+TEST_F(CsvWriter, TableRoundTripsHardNumbersExactly) {
   CsvTable table;
   table.description = "energy history";
   table.columns = {"time", "kinetic_energy", "value"};
@@ -172,8 +158,7 @@ TEST(CsvWriter, TableRoundTripsHardNumbersExactly) {
   }
 }
 
-TEST(CsvWriter, TableRejectsRaggedRowsAndBadNames) {
-  ScratchDir dir;
+TEST_F(CsvWriter, TableRejectsRaggedRowsAndBadNames) {
   CsvTable table;
   table.columns = {"a", "b"};
   table.rows = {{1.0, 2.0}, {3.0}};
@@ -190,10 +175,7 @@ TEST(CsvWriter, TableRejectsRaggedRowsAndBadNames) {
   EXPECT_TRUE(dir.entries().empty());  // nothing written for bad input
 }
 
-TEST(CsvWriter, FramesThatDoNotFitTheMeshAreRejected) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  OutputFrame frame = test::three_block_frame();
+TEST_F(CsvWriter, FramesThatDoNotFitTheMeshAreRejected) {
   frame.displacement.pop_back();
   EXPECT_THROW(write_nodal_csv(dir.path() / "n.csv", mesh, frame, kSource), std::invalid_argument);
   frame = test::three_block_frame();
@@ -248,30 +230,29 @@ std::string first_different_line(const std::string& a, const std::string& b) {
   }
 }
 
-TEST(CsvWriter, OutputDoesNotDependOnTheGlobalLocale) {
-  ScratchDir dir;
+TEST_F(CsvWriter, OutputDoesNotDependOnTheGlobalLocale) {
   // A mesh with more than 1000 nodes, so that node ids would show digit grouping.
-  Mesh mesh;
-  mesh.blocks.resize(1);
-  mesh.blocks[0].material = 0;
-  OutputFrame frame;
+  Mesh wide;
+  wide.blocks.resize(1);
+  wide.blocks[0].material = 0;
+  OutputFrame wide_frame;
   for (int n = 0; n < 1500; ++n) {
-    mesh.nodes.emplace_back(1234.5 + n, 0.25);
-    mesh.node_block.push_back(0);
-    frame.displacement.emplace_back(n / 1000.0, 0.5);
+    wide.nodes.emplace_back(1234.5 + n, 0.25);
+    wide.node_block.push_back(0);
+    wide_frame.displacement.emplace_back(n / 1000.0, 0.5);
   }
   CsvTable table;
   table.columns = {"t", "e"};
   table.rows = {{1234567.5, 0.125}};
 
-  write_nodal_csv(dir.path() / "classic.csv", mesh, frame, kSource);
+  write_nodal_csv(dir.path() / "classic.csv", wide, wide_frame, kSource);
   write_table_csv(dir.path() / "classic_table.csv", table, kSource);
   {
     ScopedCommaLocale comma;
     std::ostringstream probe;  // the locale really is in effect for a default stream
     probe << 1234.5;
     ASSERT_EQ(probe.str(), "1.234,5");
-    write_nodal_csv(dir.path() / "comma.csv", mesh, frame, kSource);
+    write_nodal_csv(dir.path() / "comma.csv", wide, wide_frame, kSource);
     write_table_csv(dir.path() / "comma_table.csv", table, kSource);
   }
   const std::string classic = test::read_text(dir.path() / "classic.csv");
@@ -299,11 +280,10 @@ assert t["tresca"][0] == 1e6 and t["sxy"][1] == 2e6 and t["material"][5] == 1
 print("ok")
 )PY";
 
-TEST(CsvWriter, NumpyReadsTheTablesWithTheDocumentedRecipe) {
+TEST_F(CsvWriter, NumpyReadsTheTablesWithTheDocumentedRecipe) {
   const char* python = "/usr/bin/python3";
   if (::access(python, X_OK) != 0) GTEST_SKIP() << python << " not found";
-  ScratchDir dir;
-  write_element_csv(dir.path() / "elements.csv", test::three_block_mesh(), test::three_block_frame(), kSource);
+  write_element_csv(dir.path() / "elements.csv", mesh, frame, kSource);
   const auto script = dir.path() / "read.py";
   std::ofstream(script) << kNumpyRecipe;
   const std::string command = std::string(python) + " " + script.string() + " " + (dir.path() / "elements.csv").string();

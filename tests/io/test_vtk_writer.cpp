@@ -18,10 +18,11 @@ namespace {
 using test::data_array_tokens;
 using test::parse_double;
 using test::read_text;
-using test::ScratchDir;
 using test::xml_attribute;
 
 const OutputSource kSource{"T-junction -- test", ""};
+
+using VtkWriter = test::ThreeBlockWriterTest;
 
 std::vector<double> numbers(const std::vector<std::string>& tokens) {
   std::vector<double> v;
@@ -29,10 +30,7 @@ std::vector<double> numbers(const std::vector<std::string>& tokens) {
   return v;
 }
 
-TEST(VtkWriter, BlocksFileReadsBackWithItsPointsAndCells) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  const OutputFrame frame = test::three_block_frame();
+TEST_F(VtkWriter, BlocksFileReadsBackWithItsPointsAndCells) {
   write_blocks_vtu(dir.path() / "blocks.vtu", mesh, frame, kSource);
   const std::string xml = read_text(dir.path() / "blocks.vtu");
 
@@ -88,10 +86,7 @@ TEST(VtkWriter, BlocksFileReadsBackWithItsPointsAndCells) {
   EXPECT_EQ(numbers(data_array_tokens(xml, "Name=\"szz\"")), std::vector<double>(6, 0.0));
 }
 
-TEST(VtkWriter, BlocksFileWithoutStressesOrVelocitiesOmitsThoseArrays) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  OutputFrame frame = test::three_block_frame();
+TEST_F(VtkWriter, BlocksFileWithoutStressesOrVelocitiesOmitsThoseArrays) {
   frame.stress.clear();
   frame.velocity.clear();
   write_blocks_vtu(dir.path() / "b.vtu", mesh, frame, kSource);
@@ -101,10 +96,7 @@ TEST(VtkWriter, BlocksFileWithoutStressesOrVelocitiesOmitsThoseArrays) {
   EXPECT_EQ(data_array_tokens(xml, "Name=\"block\"").size(), 6u);
 }
 
-TEST(VtkWriter, InterfaceLinesRunBetweenTheMidpointsOfTheMatchingPortions) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  const OutputFrame frame = test::three_block_frame();
+TEST_F(VtkWriter, InterfaceLinesRunBetweenTheMidpointsOfTheMatchingPortions) {
   write_interfaces_vtu(dir.path() / "interfaces.vtu", mesh, frame, kSource);
   const std::string xml = read_text(dir.path() / "interfaces.vtu");
 
@@ -140,10 +132,7 @@ TEST(VtkWriter, InterfaceLinesRunBetweenTheMidpointsOfTheMatchingPortions) {
   EXPECT_EQ(data_array_tokens(xml, "Name=\"interface\""), (std::vector<std::string>{"0", "0", "1"}));
 }
 
-TEST(VtkWriter, SeriesWritesFramesAndACollectionWithTheirTimes) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  OutputFrame frame = test::three_block_frame();
+TEST_F(VtkWriter, SeriesWritesFramesAndACollectionWithTheirTimes) {
   const auto out = dir.path() / "vtk";  // created by the writer
   VtkSeriesWriter series(out, "wall", kSource);
   series.add_frame(mesh, frame);
@@ -184,11 +173,8 @@ TEST(VtkWriter, SeriesWritesFramesAndACollectionWithTheirTimes) {
             std::vector<double>{0.5});
 }
 
-TEST(VtkWriter, MeshWithoutInterfacesWritesNoInterfaceFiles) {
-  ScratchDir dir;
-  Mesh mesh = test::three_block_mesh();
+TEST_F(VtkWriter, MeshWithoutInterfacesWritesNoInterfaceFiles) {
   mesh.interfaces.clear();
-  OutputFrame frame = test::three_block_frame();
   frame.interfaces.clear();
   VtkSeriesWriter series(dir.path(), "single", kSource);
   series.add_frame(mesh, frame);
@@ -197,10 +183,7 @@ TEST(VtkWriter, MeshWithoutInterfacesWritesNoInterfaceFiles) {
   EXPECT_EQ(read_text(series.pvd_path()).find("part=\"1\""), std::string::npos);
 }
 
-TEST(VtkWriter, RejectsFramesThatDoNotFitTheMeshAndBadBasenames) {
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  OutputFrame frame = test::three_block_frame();
+TEST_F(VtkWriter, RejectsFramesThatDoNotFitTheMeshAndBadBasenames) {
   frame.stress.pop_back();
   EXPECT_THROW(write_blocks_vtu(dir.path() / "b.vtu", mesh, frame, kSource), std::invalid_argument);
   frame = test::three_block_frame();
@@ -241,12 +224,9 @@ for s in sets:
 print("ok")
 )PY";
 
-TEST(VtkWriter, PythonXmlParserAgrees) {
+TEST_F(VtkWriter, PythonXmlParserAgrees) {
   const char* python = "/usr/bin/python3";
   if (::access(python, X_OK) != 0) GTEST_SKIP() << python << " not found";
-  ScratchDir dir;
-  const Mesh mesh = test::three_block_mesh();
-  OutputFrame frame = test::three_block_frame();
   VtkSeriesWriter series(dir.path(), "wall", kSource);
   series.add_frame(mesh, frame);
   frame.time = 1.0;

@@ -1,5 +1,6 @@
-// Helpers for the model-reader tests: a small valid model to mutate, and an assertion that
-// reading a document fails with an InputError at a given JSON pointer with a given reason.
+// Helpers for the model-reader tests: a small valid model to mutate, and assertions that reading
+// a document (or the model after one edit) fails with an InputError at a given JSON pointer with
+// a given reason.
 #pragma once
 #include <gtest/gtest.h>
 
@@ -54,6 +55,15 @@ inline void expect_input_error(const nlohmann::json& doc, const std::string& pat
     const std::string prefix = path.empty() ? std::string("test.json: ") : "test.json: at " + path + ": ";
     EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
   }
+}
+
+// base_model() changed by `edit` (a callable taking nlohmann::json&) must fail to read with an
+// InputError at `path` whose reason contains `reason_part`.
+template <class Edit>
+void expect_edit_rejected(const std::string& path, const std::string& reason_part, const Edit& edit) {
+  nlohmann::json d = base_model();
+  edit(d);
+  expect_input_error(d, path, reason_part);
 }
 
 }  // namespace femdem::test

@@ -8,15 +8,15 @@
 
 using femdem::read_model_json;
 using femdem::test::base_model;
+using femdem::test::expect_edit_rejected;
 using femdem::test::expect_input_error;
 using nlohmann::json;
 
 // ---- polygons ----
 
 TEST(ModelGeometry, PolygonWithTooFewVertices) {
-  json d = base_model();
-  d["blocks"][1]["polygon"] = {{0, 0.2}, {1, 0.2}};
-  expect_input_error(d, "/blocks/1/polygon", "at least 3 vertices, got 2");
+  expect_edit_rejected("/blocks/1/polygon", "at least 3 vertices, got 2",
+                       [](json& d) { d["blocks"][1]["polygon"] = {{0, 0.2}, {1, 0.2}}; });
 }
 
 TEST(ModelGeometry, SelfIntersectingPolygon) {
@@ -26,15 +26,13 @@ TEST(ModelGeometry, SelfIntersectingPolygon) {
 }
 
 TEST(ModelGeometry, CollinearPolygonHasZeroArea) {
-  json d = base_model();
-  d["blocks"][2]["polygon"] = {{0, 2}, {1, 2}, {2, 2}};
-  expect_input_error(d, "/blocks/2/polygon", "zero area: all vertices are collinear");
+  expect_edit_rejected("/blocks/2/polygon", "zero area: all vertices are collinear",
+                       [](json& d) { d["blocks"][2]["polygon"] = {{0, 2}, {1, 2}, {2, 2}}; });
 }
 
 TEST(ModelGeometry, RepeatedVertex) {
-  json d = base_model();
-  d["blocks"][2]["polygon"] = {{0, 0.7}, {1, 0.7}, {1, 0.7}, {1, 1.2}, {0, 1.2}};
-  expect_input_error(d, "/blocks/2/polygon", "coincide");
+  expect_edit_rejected("/blocks/2/polygon", "coincide",
+                       [](json& d) { d["blocks"][2]["polygon"] = {{0, 0.7}, {1, 0.7}, {1, 0.7}, {1, 1.2}, {0, 1.2}}; });
 }
 
 TEST(ModelGeometry, CollinearIntermediateVertexIsAllowed) {
@@ -50,9 +48,9 @@ TEST(ModelGeometry, OverlappingBlocks) {
 }
 
 TEST(ModelGeometry, BlockInsideAnotherOverlaps) {
-  json d = base_model();
-  d["blocks"].push_back({{"name", "inner"}, {"material", "stone"}, {"polygon", {{0.4, 0.3}, {0.6, 0.3}, {0.5, 0.5}}}});
-  expect_input_error(d, "/blocks/3/polygon", "overlaps block 'lower'");
+  expect_edit_rejected("/blocks/3/polygon", "overlaps block 'lower'", [](json& d) {
+    d["blocks"].push_back({{"name", "inner"}, {"material", "stone"}, {"polygon", {{0.4, 0.3}, {0.6, 0.3}, {0.5, 0.5}}}});
+  });
 }
 
 // A running-bond wall of nx x ny bricks (rows shifted by half a brick, half bricks at the ends).
@@ -100,59 +98,47 @@ TEST(ModelGeometry, OverlapAnywhereInALargeWallIsFound) {
 // ---- edge tags ----
 
 TEST(ModelGeometry, EdgeTagIndexOutOfRange) {
-  json d = base_model();
-  d["blocks"][2]["edge_tags"]["top"] = {4};
-  expect_input_error(d, "/blocks/2/edge_tags/top/0", "edge index 4 out of range: the polygon has 4 edges");
-  json e = base_model();
-  e["blocks"][2]["edge_tags"]["top"] = {-1};
-  expect_input_error(e, "/blocks/2/edge_tags/top/0", "out of range");
+  expect_edit_rejected("/blocks/2/edge_tags/top/0", "edge index 4 out of range: the polygon has 4 edges",
+                       [](json& d) { d["blocks"][2]["edge_tags"]["top"] = {4}; });
+  expect_edit_rejected("/blocks/2/edge_tags/top/0", "out of range",
+                       [](json& d) { d["blocks"][2]["edge_tags"]["top"] = {-1}; });
 }
 
 TEST(ModelGeometry, EdgeTagRepeatedOrEmpty) {
-  json d = base_model();
-  d["blocks"][2]["edge_tags"]["top"] = {2, 2};
-  expect_input_error(d, "/blocks/2/edge_tags/top/1", "listed twice");
-  json e = base_model();
-  e["blocks"][2]["edge_tags"]["top"] = json::array();
-  expect_input_error(e, "/blocks/2/edge_tags/top", "at least 1 entries");
+  expect_edit_rejected("/blocks/2/edge_tags/top/1", "listed twice",
+                       [](json& d) { d["blocks"][2]["edge_tags"]["top"] = {2, 2}; });
+  expect_edit_rejected("/blocks/2/edge_tags/top", "at least 1 entries",
+                       [](json& d) { d["blocks"][2]["edge_tags"]["top"] = json::array(); });
 }
 
 TEST(ModelGeometry, BadMeshControl) {
-  json d = base_model();
-  d["blocks"][0]["mesh"] = "fine";
-  expect_input_error(d, "/blocks/0/mesh", "\"minimal\"");
-  json e = base_model();
-  e["blocks"][0]["mesh"] = {{"max_size", -0.1}};
-  expect_input_error(e, "/blocks/0/mesh/max_size", "max_size must be > 0");
-  json f = base_model();
-  f["blocks"][0]["mesh"] = {{"max_size", 0.1}, {"triangles", 4}};
-  expect_input_error(f, "/blocks/0/mesh", "exactly one");
-  json g = base_model();
-  g["blocks"][0]["mesh"] = {{"triangles", 0}};
-  expect_input_error(g, "/blocks/0/mesh/triangles", "triangles must be >= 1");
+  expect_edit_rejected("/blocks/0/mesh", "\"minimal\"", [](json& d) { d["blocks"][0]["mesh"] = "fine"; });
+  expect_edit_rejected("/blocks/0/mesh/max_size", "max_size must be > 0",
+                       [](json& d) { d["blocks"][0]["mesh"] = {{"max_size", -0.1}}; });
+  expect_edit_rejected("/blocks/0/mesh", "exactly one",
+                       [](json& d) { d["blocks"][0]["mesh"] = {{"max_size", 0.1}, {"triangles", 4}}; });
+  expect_edit_rejected("/blocks/0/mesh/triangles", "triangles must be >= 1",
+                       [](json& d) { d["blocks"][0]["mesh"] = {{"triangles", 0}}; });
 }
 
 // ---- selectors ----
 
 TEST(ModelGeometry, SelectorWithTwoGeometricKeys) {
-  json d = base_model();
-  d["boundary_conditions"][0]["where"] = {{"x", 0}, {"y", 0}};
-  expect_input_error(d, "/boundary_conditions/0/where", "got both 'x' and 'y'");
+  expect_edit_rejected("/boundary_conditions/0/where", "got both 'x' and 'y'",
+                       [](json& d) { d["boundary_conditions"][0]["where"] = {{"x", 0}, {"y", 0}}; });
 }
 
 TEST(ModelGeometry, SelectorThatTouchesNoBlock) {
   json d = base_model();
   d["boundary_conditions"][0]["where"] = {{"y", -0.01}};  // a typo for y = 0
   expect_input_error(d, "/boundary_conditions/0/where/y", "touches no block");
-  json e = base_model();
-  e["boundary_conditions"][0]["where"] = {{"point", {0.5, 0.1}}, {"blocks", {"upper"}}};
-  expect_input_error(e, "/boundary_conditions/0/where/point", "touches no block passing the filters");
-  json f = base_model();
-  f["boundary_conditions"][0]["where"] = {{"box", {2, 2, 3, 3}}};
-  expect_input_error(f, "/boundary_conditions/0/where/box", "touches no block");
-  json g = base_model();
-  g["boundary_conditions"][0]["where"] = {{"segment", {{-1, -1}, {-1, 2}}}};
-  expect_input_error(g, "/boundary_conditions/0/where/segment", "touches no block");
+  expect_edit_rejected("/boundary_conditions/0/where/point", "touches no block passing the filters", [](json& d) {
+    d["boundary_conditions"][0]["where"] = {{"point", {0.5, 0.1}}, {"blocks", {"upper"}}};
+  });
+  expect_edit_rejected("/boundary_conditions/0/where/box", "touches no block",
+                       [](json& d) { d["boundary_conditions"][0]["where"] = {{"box", {2, 2, 3, 3}}}; });
+  expect_edit_rejected("/boundary_conditions/0/where/segment", "touches no block",
+                       [](json& d) { d["boundary_conditions"][0]["where"] = {{"segment", {{-1, -1}, {-1, 2}}}}; });
 }
 
 TEST(ModelGeometry, SelectorsThatTouchAreAccepted) {
@@ -166,63 +152,54 @@ TEST(ModelGeometry, SelectorsThatTouchAreAccepted) {
 }
 
 TEST(ModelGeometry, BadSelectorShapes) {
-  json d = base_model();
-  d["boundary_conditions"][0]["where"] = "everything";
-  expect_input_error(d, "/boundary_conditions/0/where", "\"all\" or an object");
-  json e = base_model();
-  e["boundary_conditions"][0]["where"] = {{"box", {1, 0, 0, 1}}};
-  expect_input_error(e, "/boundary_conditions/0/where/box", "empty box");
-  json f = base_model();
-  f["boundary_conditions"][0]["where"] = {{"box", {0, 0, 1}}};
-  expect_input_error(f, "/boundary_conditions/0/where/box", "at least 4 entries");
-  json g = base_model();
-  g["boundary_conditions"][0]["where"] = {{"segment", {{0, 0}, {0, 0}}}};
-  expect_input_error(g, "/boundary_conditions/0/where/segment", "degenerate segment");
-  json h = base_model();
-  h["boundary_conditions"][0]["where"] = {{"y", 0}, {"tol", -1}};
-  expect_input_error(h, "/boundary_conditions/0/where/tol", "tol must be >= 0");
-  json k = base_model();
-  k["boundary_conditions"][0]["where"] = {{"y", 0}, {"groups", {"stack"}}, {"blocks", {"base"}}};
-  expect_input_error(k, "/boundary_conditions/0/where", "no block passes both");
+  expect_edit_rejected("/boundary_conditions/0/where", "\"all\" or an object",
+                       [](json& d) { d["boundary_conditions"][0]["where"] = "everything"; });
+  expect_edit_rejected("/boundary_conditions/0/where/box", "empty box",
+                       [](json& d) { d["boundary_conditions"][0]["where"] = {{"box", {1, 0, 0, 1}}}; });
+  expect_edit_rejected("/boundary_conditions/0/where/box", "at least 4 entries",
+                       [](json& d) { d["boundary_conditions"][0]["where"] = {{"box", {0, 0, 1}}}; });
+  expect_edit_rejected("/boundary_conditions/0/where/segment", "degenerate segment",
+                       [](json& d) { d["boundary_conditions"][0]["where"] = {{"segment", {{0, 0}, {0, 0}}}}; });
+  expect_edit_rejected("/boundary_conditions/0/where/tol", "tol must be >= 0",
+                       [](json& d) { d["boundary_conditions"][0]["where"] = {{"y", 0}, {"tol", -1}}; });
+  expect_edit_rejected("/boundary_conditions/0/where", "no block passes both", [](json& d) {
+    d["boundary_conditions"][0]["where"] = {{"y", 0}, {"groups", {"stack"}}, {"blocks", {"base"}}};
+  });
 }
 
 TEST(ModelGeometry, UnknownEdgeTag) {
-  json d = base_model();
-  d["loads"][0]["edges"]["tag"] = "extrados";
-  expect_input_error(d, "/loads/0/edges/tag", "unknown edge tag 'extrados'");
+  expect_edit_rejected("/loads/0/edges/tag", "unknown edge tag 'extrados'",
+                       [](json& d) { d["loads"][0]["edges"]["tag"] = "extrados"; });
   json e = base_model();
   e["loads"][0]["edges"]["blocks"] = {"lower"};  // "top" is on "upper" only
   expect_input_error(e, "/loads/0/edges/tag", "no block passing the filters has it");
 }
 
 TEST(ModelGeometry, PointCannotSelectEdges) {
-  json d = base_model();
-  d["loads"][0]["edges"] = {{"point", {0, 1.2}}};
-  expect_input_error(d, "/loads/0/edges/point", "a point cannot select edges");
+  expect_edit_rejected("/loads/0/edges/point", "a point cannot select edges",
+                       [](json& d) { d["loads"][0]["edges"] = {{"point", {0, 1.2}}}; });
 }
 
 // ---- tables ----
 
 TEST(ModelGeometry, TimeTableNotIncreasing) {
-  json d = base_model();
-  d["boundary_conditions"][0] = {{"type", "displacement"}, {"where", {{"y", 0}}}, {"ux", {{"table", {{0, 0}, {0.5, 1}, {0.5, 2}}}}}};
-  expect_input_error(d, "/boundary_conditions/0/ux/table/2/0", "strictly increasing: 0.5 follows 0.5");
-  json e = base_model();
-  e["boundary_conditions"][0] = {{"type", "displacement"}, {"where", {{"y", 0}}}, {"ux", {{"table", json::array()}}}};
-  expect_input_error(e, "/boundary_conditions/0/ux/table", "at least 1 entries");
-  json f = base_model();
-  f["boundary_conditions"][0] = {{"type", "displacement"}, {"where", {{"y", 0}}}, {"ux", "ramp"}};
-  expect_input_error(f, "/boundary_conditions/0/ux", "a time function is a number");
+  expect_edit_rejected("/boundary_conditions/0/ux/table/2/0", "strictly increasing: 0.5 follows 0.5", [](json& d) {
+    d["boundary_conditions"][0] = {{"type", "displacement"}, {"where", {{"y", 0}}}, {"ux", {{"table", {{0, 0}, {0.5, 1}, {0.5, 2}}}}}};
+  });
+  expect_edit_rejected("/boundary_conditions/0/ux/table", "at least 1 entries", [](json& d) {
+    d["boundary_conditions"][0] = {{"type", "displacement"}, {"where", {{"y", 0}}}, {"ux", {{"table", json::array()}}}};
+  });
+  expect_edit_rejected("/boundary_conditions/0/ux", "a time function is a number", [](json& d) {
+    d["boundary_conditions"][0] = {{"type", "displacement"}, {"where", {{"y", 0}}}, {"ux", "ramp"}};
+  });
 }
 
 TEST(ModelGeometry, SpatialFunctionErrors) {
-  json d = base_model();
-  d["loads"][0]["value"] = {{"c0", 1}, {"table_x", {{0, 1}}}, {"table_y", {{0, 1}}}};
-  expect_input_error(d, "/loads/0/value", "at most one of 'table_x' and 'table_y'");
-  json e = base_model();
-  e["loads"][0]["value"] = {{"c0", 1}, {"table_y", {{1, 1}, {0, 1}}}};
-  expect_input_error(e, "/loads/0/value/table_y/1/0", "strictly increasing");
-  json f = base_model();
-  f["loads"][0]["value"] = {{"c1", 1}};
-  expect_input_error(f, "/loads/0/value/c1", "did you mean 'c0'?");
+  expect_edit_rejected("/loads/0/value", "at most one of 'table_x' and 'table_y'", [](json& d) {
+    d["loads"][0]["value"] = {{"c0", 1}, {"table_x", {{0, 1}}}, {"table_y", {{0, 1}}}};
+  });
+  expect_edit_rejected("/loads/0/value/table_y/1/0", "strictly increasing",
+                       [](json& d) { d["loads"][0]["value"] = {{"c0", 1}, {"table_y", {{1, 1}, {0, 1}}}}; });
+  expect_edit_rejected("/loads/0/value/c1", "did you mean 'c0'?",
+                       [](json& d) { d["loads"][0]["value"] = {{"c1", 1}}; });
 }

@@ -13,6 +13,7 @@
 using femdem::Model;
 using femdem::read_model_json;
 using femdem::test::base_model;
+using femdem::test::expect_edit_rejected;
 using femdem::test::expect_input_error;
 using femdem::test::ptr;
 using nlohmann::json;
@@ -197,98 +198,76 @@ TEST(ModelReader, ClockwisePolygonIsReorientedAndTagsRemapped) {
 TEST(ModelReaderErrors, TopLevelMustBeAnObject) { expect_input_error(json::array(), "", "must hold a JSON object"); }
 
 TEST(ModelReaderErrors, WrongFormat) {
-  json d = base_model();
-  d["format"] = "femdem";
-  expect_input_error(d, "/format", "not a femdem model file");
+  expect_edit_rejected("/format", "not a femdem model file", [](json& d) { d["format"] = "femdem"; });
 }
 
 TEST(ModelReaderErrors, UnsupportedVersion) {
-  json d = base_model();
-  d["version"] = 2;
-  expect_input_error(d, "/version", "unsupported format version 2");
+  expect_edit_rejected("/version", "unsupported format version 2", [](json& d) { d["version"] = 2; });
 }
 
 TEST(ModelReaderErrors, UnitsOtherThanSI) {
-  json d = base_model();
-  d["units"] = "mm";
-  expect_input_error(d, "/units", "must be \"SI\"");
+  expect_edit_rejected("/units", "must be \"SI\"", [](json& d) { d["units"] = "mm"; });
 }
 
 TEST(ModelReaderErrors, UnknownTopLevelKeySuggestsTheClosest) {
-  json d = base_model();
-  d["boundary_condition"] = json::array();
-  expect_input_error(d, "/boundary_condition", "did you mean 'boundary_conditions'?");
+  expect_edit_rejected("/boundary_condition", "did you mean 'boundary_conditions'?",
+                       [](json& d) { d["boundary_condition"] = json::array(); });
 }
 
 TEST(ModelReaderErrors, UnknownNestedKey) {
-  json d = base_model();
-  d["materials"][0]["Young"] = 1.0;
-  expect_input_error(d, "/materials/0/Young", "unknown key 'Young'");
-  json e = base_model();
-  e["blocks"][1]["materail"] = "stone";
-  expect_input_error(e, "/blocks/1/materail", "did you mean 'material'?");
+  expect_edit_rejected("/materials/0/Young", "unknown key 'Young'", [](json& d) { d["materials"][0]["Young"] = 1.0; });
+  expect_edit_rejected("/blocks/1/materail", "did you mean 'material'?",
+                       [](json& d) { d["blocks"][1]["materail"] = "stone"; });
 }
 
 TEST(ModelReaderErrors, MissingRequiredKey) {
-  json d = base_model();
-  d["materials"][0].erase("rho");
-  expect_input_error(d, "/materials/0", "missing required key 'rho'");
+  expect_edit_rejected("/materials/0", "missing required key 'rho'", [](json& d) { d["materials"][0].erase("rho"); });
   json e = base_model();
   e.erase("analysis");
   expect_input_error(e, "", "missing required key 'analysis'");
 }
 
 TEST(ModelReaderErrors, WrongTypes) {
-  json d = base_model();
-  d["materials"][0]["E"] = "32e9";
-  expect_input_error(d, "/materials/0/E", "expected a number, got a string");
-  json e = base_model();
-  e["blocks"][1]["polygon"][2] = "corner";
-  expect_input_error(e, "/blocks/1/polygon/2", "expected a point [x, y]");
-  json f = base_model();
-  f["analysis"]["load_steps"] = 2.5;
-  expect_input_error(f, "/analysis/load_steps", "expected an integer");
-  json g = base_model();
-  g["interfaces"][0]["bonded"] = 1;
-  expect_input_error(g, "/interfaces/0/bonded", "expected true or false");
+  expect_edit_rejected("/materials/0/E", "expected a number, got a string",
+                       [](json& d) { d["materials"][0]["E"] = "32e9"; });
+  expect_edit_rejected("/blocks/1/polygon/2", "expected a point [x, y]",
+                       [](json& d) { d["blocks"][1]["polygon"][2] = "corner"; });
+  expect_edit_rejected("/analysis/load_steps", "expected an integer",
+                       [](json& d) { d["analysis"]["load_steps"] = 2.5; });
+  expect_edit_rejected("/interfaces/0/bonded", "expected true or false",
+                       [](json& d) { d["interfaces"][0]["bonded"] = 1; });
 }
 
 TEST(ModelReaderErrors, NonFiniteNumbers) {
   // JSON text cannot hold NaN (see JsonDocument tests); a document built in code can.
-  json d = base_model();
-  d["materials"][0]["nu"] = std::numeric_limits<double>::quiet_NaN();
-  expect_input_error(d, "/materials/0/nu", "not finite");
-  json e = base_model();
-  e["blocks"][0]["polygon"][1][0] = std::numeric_limits<double>::infinity();
-  expect_input_error(e, "/blocks/0/polygon/1/0", "not finite");
+  expect_edit_rejected("/materials/0/nu", "not finite",
+                       [](json& d) { d["materials"][0]["nu"] = std::numeric_limits<double>::quiet_NaN(); });
+  expect_edit_rejected("/blocks/0/polygon/1/0", "not finite",
+                       [](json& d) { d["blocks"][0]["polygon"][1][0] = std::numeric_limits<double>::infinity(); });
 }
 
 // ---- materials and interfaces ----
 
 TEST(ModelReaderErrors, NonPositiveYoungsModulus) {
-  json d = base_model();
-  d[ptr("/materials/0/E")] = 0;
-  expect_input_error(d, "/materials/0/E", "Young's modulus E must be > 0");
+  expect_edit_rejected("/materials/0/E", "Young's modulus E must be > 0",
+                       [](json& d) { d[ptr("/materials/0/E")] = 0; });
 }
 
 TEST(ModelReaderErrors, NonPositiveDensity) {
-  json d = base_model();
-  d[ptr("/materials/0/rho")] = -2500;
-  expect_input_error(d, "/materials/0/rho", "density rho must be > 0");
+  expect_edit_rejected("/materials/0/rho", "density rho must be > 0",
+                       [](json& d) { d[ptr("/materials/0/rho")] = -2500; });
 }
 
 TEST(ModelReaderErrors, PoissonRatioOutOfRange) {
   for (double nu : {0.5, -1.0, 0.7}) {
-    json d = base_model();
-    d[ptr("/materials/0/nu")] = nu;
-    expect_input_error(d, "/materials/0/nu", "must lie in (-1.0, 0.5)");
+    expect_edit_rejected("/materials/0/nu", "must lie in (-1.0, 0.5)",
+                         [nu](json& d) { d[ptr("/materials/0/nu")] = nu; });
   }
 }
 
 TEST(ModelReaderErrors, NegativeDamping) {
-  json d = base_model();
-  d[ptr("/materials/0/damping")] = {{"viscous", -1}};
-  expect_input_error(d, "/materials/0/damping/viscous", "must be >= 0");
+  expect_edit_rejected("/materials/0/damping/viscous", "must be >= 0",
+                       [](json& d) { d[ptr("/materials/0/damping")] = {{"viscous", -1}}; });
 }
 
 TEST(ModelReaderErrors, NegativePenaltiesFrictionAndStrengths) {
@@ -298,13 +277,11 @@ TEST(ModelReaderErrors, NegativePenaltiesFrictionAndStrengths) {
       {"/interfaces/0/ft", "tensile strength ft must be >= 0"}, {"/interfaces/0/pf", "fracture penalty pf must be > 0"},
       {"/interfaces/0/Gf", "fracture energy Gf must be > 0"}};
   for (const auto& [path, reason] : cases) {
-    json d = base_model();
-    d[ptr(path)] = -1.0;
-    expect_input_error(d, path, reason);
+    const std::string at = path;  // (C++17 lambdas cannot capture a structured binding)
+    expect_edit_rejected(at, reason, [&at](json& d) { d[ptr(at)] = -1.0; });
   }
-  json z = base_model();
-  z[ptr("/interfaces/0/fs")] = 0.0;
-  expect_input_error(z, "/interfaces/0/fs", "shear strength fs must be > 0");
+  expect_edit_rejected("/interfaces/0/fs", "shear strength fs must be > 0",
+                       [](json& d) { d[ptr("/interfaces/0/fs")] = 0.0; });
 }
 
 TEST(ModelReaderErrors, BondedInterfaceWithoutCohesiveParameters) {
@@ -315,59 +292,47 @@ TEST(ModelReaderErrors, BondedInterfaceWithoutCohesiveParameters) {
 }
 
 TEST(ModelReaderErrors, DuplicateNames) {
-  json d = base_model();
-  d["materials"].push_back(d["materials"][0]);
-  expect_input_error(d, "/materials/1/name", "duplicate material name 'stone' (also at /materials/0)");
-  json e = base_model();
-  e["interfaces"][1]["name"] = "mortar";
-  expect_input_error(e, "/interfaces/1/name", "duplicate interface name 'mortar'");
-  json f = base_model();
-  f["blocks"][2]["name"] = "base";
-  expect_input_error(f, "/blocks/2/name", "duplicate block name 'base' (also at /blocks/0)");
-  json g = base_model();
-  g["output"]["control_points"][1]["name"] = "tl";
-  expect_input_error(g, "/output/control_points/1/name", "duplicate control point name 'tl'");
-  json h = base_model();
-  h["rigid_beams"] = json::array({{{"name", "b"}, {"nodes", "all"}}, {{"name", "b"}, {"nodes", "all"}}});
-  expect_input_error(h, "/rigid_beams/1/name", "duplicate rigid beam name 'b'");
+  expect_edit_rejected("/materials/1/name", "duplicate material name 'stone' (also at /materials/0)",
+                       [](json& d) { d["materials"].push_back(d["materials"][0]); });
+  expect_edit_rejected("/interfaces/1/name", "duplicate interface name 'mortar'",
+                       [](json& d) { d["interfaces"][1]["name"] = "mortar"; });
+  expect_edit_rejected("/blocks/2/name", "duplicate block name 'base' (also at /blocks/0)",
+                       [](json& d) { d["blocks"][2]["name"] = "base"; });
+  expect_edit_rejected("/output/control_points/1/name", "duplicate control point name 'tl'",
+                       [](json& d) { d["output"]["control_points"][1]["name"] = "tl"; });
+  expect_edit_rejected("/rigid_beams/1/name", "duplicate rigid beam name 'b'", [](json& d) {
+    d["rigid_beams"] = json::array({{{"name", "b"}, {"nodes", "all"}}, {{"name", "b"}, {"nodes", "all"}}});
+  });
 }
 
 // ---- references ----
 
 TEST(ModelReaderErrors, UnknownMaterial) {
-  json d = base_model();
-  d["blocks"][1]["material"] = "brick";
-  expect_input_error(d, "/blocks/1/material", "unknown material 'brick' (known: 'stone')");
+  expect_edit_rejected("/blocks/1/material", "unknown material 'brick' (known: 'stone')",
+                       [](json& d) { d["blocks"][1]["material"] = "brick"; });
 }
 
 TEST(ModelReaderErrors, UnknownInterface) {
-  json d = base_model();
-  d["joints"]["default"] = "glue";
-  expect_input_error(d, "/joints/default", "unknown interface 'glue'");
-  json e = base_model();
-  e["joints"]["rules"][0]["interface"] = "glue";
-  expect_input_error(e, "/joints/rules/0/interface", "unknown interface 'glue'");
+  expect_edit_rejected("/joints/default", "unknown interface 'glue'", [](json& d) { d["joints"]["default"] = "glue"; });
+  expect_edit_rejected("/joints/rules/0/interface", "unknown interface 'glue'",
+                       [](json& d) { d["joints"]["rules"][0]["interface"] = "glue"; });
 }
 
 TEST(ModelReaderErrors, UnknownGroupInJointRule) {
-  json d = base_model();
-  d["joints"]["rules"][0]["groups"][1] = "arch";
-  expect_input_error(d, "/joints/rules/0/groups/1", "unknown group 'arch'");
+  expect_edit_rejected("/joints/rules/0/groups/1", "unknown group 'arch'",
+                       [](json& d) { d["joints"]["rules"][0]["groups"][1] = "arch"; });
 }
 
 TEST(ModelReaderErrors, JointRuleNeedsTwoGroups) {
-  json d = base_model();
-  d["joints"]["rules"][0]["groups"] = {"stack", "stack", "foundation"};
-  expect_input_error(d, "/joints/rules/0/groups", "exactly two groups");
+  expect_edit_rejected("/joints/rules/0/groups", "exactly two groups",
+                       [](json& d) { d["joints"]["rules"][0]["groups"] = {"stack", "stack", "foundation"}; });
 }
 
 TEST(ModelReaderErrors, JointsRequiredWithSeveralInterfaces) {
   json d = base_model();
   d.erase("joints");
   expect_input_error(d, "", "missing required key 'joints'");
-  json e = base_model();
-  e["joints"].erase("default");
-  expect_input_error(e, "/joints", "missing required key 'default'");
+  expect_edit_rejected("/joints", "missing required key 'default'", [](json& d) { d["joints"].erase("default"); });
   json f = base_model();
   f.erase("interfaces");
   f.erase("joints");
@@ -375,109 +340,86 @@ TEST(ModelReaderErrors, JointsRequiredWithSeveralInterfaces) {
 }
 
 TEST(ModelReaderErrors, UnknownBlockOrGroupInSelector) {
-  json d = base_model();
-  d["boundary_conditions"][0]["where"]["blocks"] = {"basement"};
-  expect_input_error(d, "/boundary_conditions/0/where/blocks/0", "unknown block 'basement'");
-  json e = base_model();
-  e["boundary_conditions"][0]["where"]["groups"] = {"foundations"};
-  expect_input_error(e, "/boundary_conditions/0/where/groups/0", "unknown group 'foundations'");
+  expect_edit_rejected("/boundary_conditions/0/where/blocks/0", "unknown block 'basement'",
+                       [](json& d) { d["boundary_conditions"][0]["where"]["blocks"] = {"basement"}; });
+  expect_edit_rejected("/boundary_conditions/0/where/groups/0", "unknown group 'foundations'",
+                       [](json& d) { d["boundary_conditions"][0]["where"]["groups"] = {"foundations"}; });
 }
 
 TEST(ModelReaderErrors, ControlPointUnknownBlock) {
-  json d = base_model();
-  d["output"]["control_points"][0]["block"] = "top";
-  expect_input_error(d, "/output/control_points/0/block", "unknown block 'top'");
+  expect_edit_rejected("/output/control_points/0/block", "unknown block 'top'",
+                       [](json& d) { d["output"]["control_points"][0]["block"] = "top"; });
 }
 
 TEST(ModelReaderErrors, ControlPointOutsideItsBlock) {
   json d = base_model();
   d["output"]["control_points"][0]["point"] = {0.5, 0.1};  // inside "base", not "upper"
   expect_input_error(d, "/output/control_points/0/point", "lies outside block 'upper'");
-  json e = base_model();
-  e["output"]["control_points"][1]["point"] = {2, 2};
-  expect_input_error(e, "/output/control_points/1/point", "lies outside every block");
+  expect_edit_rejected("/output/control_points/1/point", "lies outside every block",
+                       [](json& d) { d["output"]["control_points"][1]["point"] = {2, 2}; });
 }
 
 // ---- plane, analysis, output ----
 
 TEST(ModelReaderErrors, PlaneStrainTakesNoThickness) {
-  json d = base_model();
-  d["plane"] = {{"kind", "plane_strain"}, {"thickness", 0.5}};
-  expect_input_error(d, "/plane/thickness", "plane strain is per unit thickness");
-  json e = base_model();
-  e["plane"]["kind"] = "axisymmetric";
-  expect_input_error(e, "/plane/kind", "plane_stress");
-  json f = base_model();
-  f["plane"]["thickness"] = 0;
-  expect_input_error(f, "/plane/thickness", "thickness must be > 0");
+  expect_edit_rejected("/plane/thickness", "plane strain is per unit thickness",
+                       [](json& d) { d["plane"] = {{"kind", "plane_strain"}, {"thickness", 0.5}}; });
+  expect_edit_rejected("/plane/kind", "plane_stress", [](json& d) { d["plane"]["kind"] = "axisymmetric"; });
+  expect_edit_rejected("/plane/thickness", "thickness must be > 0", [](json& d) { d["plane"]["thickness"] = 0; });
 }
 
 TEST(ModelReaderErrors, DynamicAnalysisNeedsPositiveDuration) {
-  json d = base_model();
-  d["analysis"] = {{"type", "dynamic"}};
-  expect_input_error(d, "/analysis", "missing required key 'duration'");
-  json e = base_model();
-  e["analysis"] = {{"type", "dynamic"}, {"duration", 0}};
-  expect_input_error(e, "/analysis/duration", "duration must be > 0");
+  expect_edit_rejected("/analysis", "missing required key 'duration'",
+                       [](json& d) { d["analysis"] = {{"type", "dynamic"}}; });
+  expect_edit_rejected("/analysis/duration", "duration must be > 0",
+                       [](json& d) { d["analysis"] = {{"type", "dynamic"}, {"duration", 0}}; });
 }
 
 TEST(ModelReaderErrors, SafetyFactorOutsideUnitInterval) {
   for (double sf : {0.0, 1.5, -0.1}) {
-    json d = base_model();
-    d["analysis"] = {{"type", "dynamic"}, {"duration", 1.0}, {"safety_factor", sf}};
-    expect_input_error(d, "/analysis/safety_factor", "safety_factor must lie in (0, 1]");
+    expect_edit_rejected("/analysis/safety_factor", "safety_factor must lie in (0, 1]", [sf](json& d) {
+      d["analysis"] = {{"type", "dynamic"}, {"duration", 1.0}, {"safety_factor", sf}};
+    });
   }
 }
 
 TEST(ModelReaderErrors, AnalysisSettingsOutOfRange) {
-  json d = base_model();
-  d["analysis"]["load_steps"] = 0;
-  expect_input_error(d, "/analysis/load_steps", "load_steps must be >= 1");
-  json e = base_model();
-  e["analysis"]["tolerance"] = 0;
-  expect_input_error(e, "/analysis/tolerance", "tolerance must lie in (0.0, 1.0)");
-  json f = base_model();
-  f["analysis"] = {{"type", "dynamic"}, {"duration", 1.0}, {"time_step", "fast"}};
-  expect_input_error(f, "/analysis/time_step", "\"auto\" or a number > 0");
-  json g = base_model();
-  g["analysis"]["type"] = "modal";
-  expect_input_error(g, "/analysis/type", "\"static\" or \"dynamic\"");
+  expect_edit_rejected("/analysis/load_steps", "load_steps must be >= 1",
+                       [](json& d) { d["analysis"]["load_steps"] = 0; });
+  expect_edit_rejected("/analysis/tolerance", "tolerance must lie in (0.0, 1.0)",
+                       [](json& d) { d["analysis"]["tolerance"] = 0; });
+  expect_edit_rejected("/analysis/time_step", "\"auto\" or a number > 0", [](json& d) {
+    d["analysis"] = {{"type", "dynamic"}, {"duration", 1.0}, {"time_step", "fast"}};
+  });
+  expect_edit_rejected("/analysis/type", "\"static\" or \"dynamic\"", [](json& d) { d["analysis"]["type"] = "modal"; });
 }
 
 TEST(ModelReaderErrors, KeysOfTheOtherAnalysisType) {
-  json d = base_model();
-  d["analysis"]["duration"] = 1.0;
-  expect_input_error(d, "/analysis/duration", "unknown key 'duration'");
+  expect_edit_rejected("/analysis/duration", "unknown key 'duration'",
+                       [](json& d) { d["analysis"]["duration"] = 1.0; });
 }
 
 TEST(ModelReaderErrors, UnknownOutputNames) {
-  json d = base_model();
-  d["output"]["fields"] = {"displacement", "strain"};
-  expect_input_error(d, "/output/fields/1", "unknown output field 'strain'");
-  json e = base_model();
-  e["output"]["histories"] = {"energy", "energy"};
-  expect_input_error(e, "/output/histories/1", "listed twice");
+  expect_edit_rejected("/output/fields/1", "unknown output field 'strain'",
+                       [](json& d) { d["output"]["fields"] = {"displacement", "strain"}; });
+  expect_edit_rejected("/output/histories/1", "listed twice",
+                       [](json& d) { d["output"]["histories"] = {"energy", "energy"}; });
 }
 
 // ---- conditions and loads ----
 
 TEST(ModelReaderErrors, BadConditionTypes) {
-  json d = base_model();
-  d["boundary_conditions"][0]["type"] = "clamped";
-  expect_input_error(d, "/boundary_conditions/0/type", "unknown type");
-  json e = base_model();
-  e["boundary_conditions"][0] = {{"type", "roller"}, {"fix", "z"}, {"where", {{"y", 0}}}};
-  expect_input_error(e, "/boundary_conditions/0/fix", "a roller fixes \"x\" or \"y\"");
-  json f = base_model();
-  f["boundary_conditions"][0] = {{"type", "displacement"}, {"where", {{"y", 0}}}};
-  expect_input_error(f, "/boundary_conditions/0", "needs 'ux', 'uy' or both");
-  json g = base_model();
-  g["loads"][0]["type"] = "body";
-  expect_input_error(g, "/loads/0/type", "unknown type");
-  json h = base_model();
-  h["loads"][0]["direction"] = "normal";
-  expect_input_error(h, "/loads/0/direction", "\"pressure\", \"x\" or \"y\"");
-  json k = base_model();
-  k["boundary_conditions"][0].erase("type");
-  expect_input_error(k, "/boundary_conditions/0", "missing required key 'type'");
+  expect_edit_rejected("/boundary_conditions/0/type", "unknown type",
+                       [](json& d) { d["boundary_conditions"][0]["type"] = "clamped"; });
+  expect_edit_rejected("/boundary_conditions/0/fix", "a roller fixes \"x\" or \"y\"", [](json& d) {
+    d["boundary_conditions"][0] = {{"type", "roller"}, {"fix", "z"}, {"where", {{"y", 0}}}};
+  });
+  expect_edit_rejected("/boundary_conditions/0", "needs 'ux', 'uy' or both", [](json& d) {
+    d["boundary_conditions"][0] = {{"type", "displacement"}, {"where", {{"y", 0}}}};
+  });
+  expect_edit_rejected("/loads/0/type", "unknown type", [](json& d) { d["loads"][0]["type"] = "body"; });
+  expect_edit_rejected("/loads/0/direction", "\"pressure\", \"x\" or \"y\"",
+                       [](json& d) { d["loads"][0]["direction"] = "normal"; });
+  expect_edit_rejected("/boundary_conditions/0", "missing required key 'type'",
+                       [](json& d) { d["boundary_conditions"][0].erase("type"); });
 }
