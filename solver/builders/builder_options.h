@@ -61,48 +61,52 @@ class OptionTable {
 // Number parsing shared by the setters: the whole string must be a finite number.
 double parse_number(const std::string& option, const std::string& text);
 
+namespace detail {
+
+template <typename E>
+using Choices = std::vector<std::pair<std::string, E>>;
+
+// "a|b|c": the accepted names, for the help text and error messages.
+template <typename E>
+std::string choice_metavar(const Choices<E>& choices) {
+  std::string metavar;
+  for (const auto& c : choices) metavar += (metavar.empty() ? "" : "|") + c.first;
+  return metavar;
+}
+
+template <typename E>
+std::string choice_name(const Choices<E>& choices, const E& value) {
+  for (const auto& c : choices)
+    if (c.second == value) return c.first;
+  return "?";
+}
+
+template <typename E>
+E choice_value(const Choices<E>& choices, const std::string& option, const std::string& text) {
+  for (const auto& c : choices)
+    if (c.first == text) return c.second;
+  throw std::invalid_argument("--" + option + ": expected " + choice_metavar(choices) + ", got '" + text + "'");
+}
+
+}  // namespace detail
+
 template <typename E>
 void OptionTable::add_choice(const std::string& name, E& target, std::vector<std::pair<std::string, E>> choices,
                              const std::string& help, const std::string& source) {
-  std::string metavar;
-  for (const auto& c : choices) metavar += (metavar.empty() ? "" : "|") + c.first;
-  auto show = [&target, choices]() {
-    for (const auto& c : choices)
-      if (c.second == target) return c.first;
-    return std::string("?");
-  };
-  auto set = [&target, choices, name, metavar](const std::string& v) {
-    for (const auto& c : choices)
-      if (c.first == v) {
-        target = c.second;
-        return;
-      }
-    throw std::invalid_argument("--" + name + ": expected " + metavar + ", got '" + v + "'");
-  };
-  add({name, metavar, help, source, show, set});
+  auto show = [&target, choices]() { return detail::choice_name(choices, target); };
+  auto set = [&target, choices, name](const std::string& v) { target = detail::choice_value(choices, name, v); };
+  add({name, detail::choice_metavar(choices), help, source, show, set});
 }
 
 template <typename E>
 void OptionTable::add_optional_choice(const std::string& name, std::optional<E>& target,
                                       std::vector<std::pair<std::string, E>> choices, const std::string& help,
                                       const std::string& source, const std::string& when_unset) {
-  std::string metavar;
-  for (const auto& c : choices) metavar += (metavar.empty() ? "" : "|") + c.first;
   auto show = [&target, choices, when_unset]() {
-    if (!target) return when_unset;
-    for (const auto& c : choices)
-      if (c.second == *target) return c.first;
-    return std::string("?");
+    return target ? detail::choice_name(choices, *target) : when_unset;
   };
-  auto set = [&target, choices, name, metavar](const std::string& v) {
-    for (const auto& c : choices)
-      if (c.first == v) {
-        target = c.second;
-        return;
-      }
-    throw std::invalid_argument("--" + name + ": expected " + metavar + ", got '" + v + "'");
-  };
-  add({name, metavar, help, source, show, set});
+  auto set = [&target, choices, name](const std::string& v) { target = detail::choice_value(choices, name, v); };
+  add({name, detail::choice_metavar(choices), help, source, show, set});
 }
 
 }  // namespace femdem::builders

@@ -1,29 +1,19 @@
 // `femdem build` end to end: each structure's file is written and reads back; bad options are
 // usage errors (exit 2) that write nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include "common/cli_test_support.h"
 #include "model/model_reader.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch_dir() {
-  const fs::path dir = fs::path(FEMDEM_BINARY_DIR) / "test_scratch" / "builders";
-  fs::create_directories(dir);
-  return dir;
-}
-
-int run(const std::string& args) {
-  const std::string cmd = std::string(FEMDEM_CLI) + " " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+fs::path scratch_dir() { return test::cli_scratch_dir("builders"); }
+int run(const std::string& args) { return test::run_cli(args); }
 
 TEST(BuildCommand, WritesEveryStructure) {
   for (const std::string s : {"bridge", "wall", "vault"}) {

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/cli_test_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -22,11 +24,7 @@ fs::path scratch(const std::string& name) {
   return d;
 }
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(FEMDEM_CLI) + " identify " + args + " 2>/dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return test::run_cli("identify " + args, "2>/dev/null"); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);

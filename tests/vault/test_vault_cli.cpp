@@ -1,8 +1,6 @@
 // `femdem vault conditions|sf` end to end: the JSON they write, and bad options as usage errors
 // (exit 2) that write nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,26 +9,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/cli_test_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch_dir() {
-  const fs::path dir = fs::path(FEMDEM_BINARY_DIR) / "test_scratch" / "vault";
-  fs::create_directories(dir);
-  return dir;
-}
-
-int run(const std::string& args) {
-  const std::string cmd = std::string(FEMDEM_CLI) + " " + args + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+fs::path scratch_dir() { return test::cli_scratch_dir("vault"); }
+int run(const std::string& args) { return test::run_cli(args); }
+nlohmann::json read_json(const fs::path& p) { return test::read_json_file(p); }
 
 TEST(VaultCommand, ConditionsWritesTheRowsAndEq4) {
   const fs::path out = scratch_dir() / "conditions.json";
