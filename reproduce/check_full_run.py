@@ -4,7 +4,12 @@ paper-full, test reproduce_paper_full).
 
     /usr/bin/python3 reproduce/check_full_run.py [--output-dir reproduce/output]
 
-Fails (exit 1) if the full run's report lists a FAIL verdict or an entry whose run failed.
+Fails (exit 1) if the full run's report lists a FAIL verdict or an entry whose run failed. The
+FAILs are listed in two groups: findings (a genuine disagreement with the paper that the
+manifest entry explains, `findings`: they stay FAIL, never relabelled) and FAILs not explained
+as findings (a defect of the run, or a disagreement nobody has explained yet). Verdicts
+`deviation` (a documented configuration difference citing its errata record) and `erratum`
+are not failures.
 Exits 77 (CTest: skipped) when there is no usable full run to check: no report, a quick or
 partial (--only) run, or a report older than the current manifest / reference data / errata
 (stale). Set FEMDEM_REQUIRE_REPRODUCE=1 to turn those cases into failures (CI after
@@ -58,21 +63,29 @@ def main(argv=None) -> int:
                                                        errata))
     if rep.get("inputs_sha256") != digest:
         return unusable(f"{path} is stale: the manifest, reference data or errata changed since")
-    bad = []
+    findings, bad = [], []
     for e in rep["entries"]:
         if e["status"] == "run failed":
             bad.append(f"{e['id']}: run failed: {'; '.join(e['errors'])}")
         for v in e["values"]:
             if v["verdict"] == "FAIL":
-                bad.append(f"{e['id']}: {v['name']}: paper {v['paper']} {v['unit']}, ours "
-                           f"{v['ours']}, tolerance {v['tolerance']} ({v['detail']})")
+                text = (f"{e['id']}: {v['name']}: paper {v['paper']} {v['unit']}, ours "
+                        f"{v['ours']}, tolerance {v['tolerance']} ({v['detail']})")
+                if v.get("finding"):
+                    findings.append(f"{text}: {v['finding']}")
+                else:
+                    bad.append(text)
     t = rep["totals"]
     print(f"check_full_run: {t['paper_entries_reproduced']} of {t['paper_entries']} paper "
           f"entries reproduced; values: " +
           ", ".join(f"{n} {k}" for k, n in t["values"].items()))
+    print(f"check_full_run: {len(findings)} FAILs are findings (disagreements with the paper), "
+          f"{len(bad)} are not explained as findings")
+    for b in findings:
+        print("FAIL (finding) " + b)
     for b in bad:
         print("FAIL " + b)
-    return 1 if bad else 0
+    return 1 if findings or bad else 0
 
 
 if __name__ == "__main__":

@@ -12,6 +12,8 @@ The Agg backend is forced, so plotting never needs a display. Legends always tel
 """
 from __future__ import annotations
 
+import argparse
+import json
 import os
 
 import matplotlib
@@ -124,3 +126,14 @@ def save(fig, output_dir: str, stem: str) -> list[str]:
         paths.append(p)
     plt.close(fig)
     return paths
+
+
+def results_and_output_dir(doc: str, argv=None) -> tuple[dict, str]:
+    """The command line of a plot script that draws from one results file,
+    `--results {results} --output-dir {output_dir}`: the parsed results and the output dir."""
+    ap = argparse.ArgumentParser(description=doc.split("\n\n")[0])
+    ap.add_argument("--results", required=True)
+    ap.add_argument("--output-dir", required=True)
+    args = ap.parse_args(argv)
+    with open(args.results, encoding="utf-8") as f:
+        return json.load(f), args.output_dir

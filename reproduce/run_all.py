@@ -150,9 +150,12 @@ def main(argv=None) -> int:
     elapsed = time.monotonic() - t0
     progress(f"run_all: paper figures and tables reproduced: {t['paper_entries_reproduced']} "
              f"of {t['paper_entries']}; values: " +
-             ", ".join(f"{n} {k}" for k, n in t["values"].items()))
+             ", ".join(f"{n} {k}" for k, n in t["values"].items()) +
+             f"; {t['findings']} of the FAILs are findings")
     progress(f"run_all: report in {os.path.join(out, 'report.md')} (and .html, .json)")
+    # Total time on stdout (make's output) and with the progress on stderr.
     print(f"run_all: total time {elapsed:.1f} s")
+    progress(f"run_all: total time {elapsed:.1f} s")
     if errors:
         return 1
     if args.strict and t["values"]["FAIL"]:

@@ -48,9 +48,20 @@ reproduce/output/results/bridge_identifiability.json after a full run):
     authors_snapshot at most half that of authors_static (the phase fixes rho / E^k, the
     amplitude of the rho-independent top-load response fixes E^k; statically both responses
     have one shape, T1).
- S3 the paper's Table 3 errors (E 2.34 %, nu 4 %, rho 2.52 %, derived from Table 3) lie within
-    2 standard errors (95 %, two-sided) of the authors' setting (authors_snapshot, 3 par.): a
-    single noisy run's error is of the order of its standard error.
+ S3 the paper's Table 3 result is a plausible single noisy run of the authors' setting
+    (authors_snapshot, 3 par.): its signed error vector e = (Optimal - Real) / Real of Table 3
+    (E -2.34 %, nu -4 %, rho -2.52 %, read from reference_data) lies inside the 95 % region of
+    the Ceres covariance C (standard errors and correlations of the results): the Mahalanobis
+    distance Delta chi^2 = e^T C^-1 e <= chi^2_3(0.95) = 7.81. A joint test: E and rho are
+    correlated at 0.99, so errors that are each within 2 se can still lie far outside the region
+    along the combination the data pin down. The detail also gives the smallest Delta chi^2
+    over Table 3's print rounding (nu 0.144 +- 0.0005, rho 2437 +- 0.5, E 31.25 +- 0.005).
+Claim about the paper's stated setting (any mode):
+ S4 the same joint test under the covariance of the paper's setting (paper_static, 3 par.).
+
+Expected findings (docs/bridge_identifiability.md): T1 in every mode; S3 after a full run
+(Delta chi^2 ~ 1250: Table 3 is far outside the authors' snapshot region), so a full run is
+checked with --expect-findings T1,S3; S4 passes (6.75).
 
 Exit 0 if the file could be read (failing claims are findings), 1 with --strict when a claim
 fails or with --expect-findings when the failing claims are not exactly those listed, 2 when
@@ -59,9 +70,17 @@ the results lack what a claim needs.
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import math
+import os
 import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from femdem_repro.reference import load_reference_dir, print_resolution  # noqa: E402
 
 R_INSEPARABLE = 0.95      # G1, S1
 COS_DIRECTION = 0.999     # G2
@@ -72,12 +91,75 @@ TOL_INTERP_SIGMA = 0.05   # V2
 TOL_FORWARD = 1e-12       # V3
 TOL_PROFILE = 0.10        # V4
 N_DATA = 78
-# |Optimal - Real| / Real of Table 3 (reference_data/bravo2023_table3.csv, table3.error.*).
-TABLE3_ERROR_PCT = {"E": 2.34375, "nu": 4.0, "rho": 2.52}
+# chi-square quantile, 3 degrees of freedom, probability 0.95 (e.g. scipy.stats.chi2.ppf(0.95,
+# 3) = 7.814728; Abramowitz & Stegun Table 26.8 gives 7.815)
+CHI2_3DOF_95 = 7.814728
+PARAMS = ("E", "nu", "rho")
 
 
-def check(v: dict) -> list[tuple[str, bool, str]]:
+def table3_errors(reference_dir: str) -> tuple[np.ndarray, np.ndarray]:
+    """Table 3's signed relative errors (Optimal - Real) / Real in percent, and the half
+    resolution of each printed optimum in the same unit (reference_data/bravo2023_table3.csv)."""
+    problems: list[str] = []
+    refs = load_reference_dir(reference_dir, problems)
+    if problems:
+        raise ValueError(f"reference data: {problems}")
+    e, h = [], []
+    for n in PARAMS:
+        opt, real = refs.rows[f"table3.optimal.{n}"], refs.rows[f"table3.real.{n}"].value
+        e.append(100 * (opt.value - real) / real)
+        h.append(100 * print_resolution(opt.printed) / real)
+    return np.array(e), np.array(h)
+
+
+def covariance_pct(v: dict, prefix: str) -> np.ndarray:
+    """Ceres' covariance of (E, nu, rho) relative to the real values, in %^2, from the results'
+    standard errors and correlations (C_kl = r_kl se_k se_l)."""
+    se = np.array([v[f"{prefix}.se_rel_pct.{n}"] for n in PARAMS])
+    r = np.eye(len(PARAMS))
+    for (k, a), (l, b) in itertools.combinations(enumerate(PARAMS), 2):
+        r[k, l] = r[l, k] = v[f"{prefix}.corr.{a}_{b}"]
+    return r * np.outer(se, se)
+
+
+def mahalanobis2(e: np.ndarray, cov: np.ndarray) -> float:
+    return float(e @ np.linalg.solve(cov, e))
+
+
+def min_mahalanobis2_in_box(e: np.ndarray, h: np.ndarray, cov: np.ndarray) -> float:
+    """min of (e + t)^T C^-1 (e + t) over |t_k| <= h_k: exact, by enumerating which coordinates
+    sit on a bound (3^n cases; in each the free ones solve the stationarity condition)."""
+    a = np.linalg.inv(cov)
+    n = len(e)
+    best = math.inf
+    for state in itertools.product((-1, 0, 1), repeat=n):   # -1/+1: on a bound, 0: free
+        t = np.array([s * hk for s, hk in zip(state, h)])
+        free = [k for k in range(n) if state[k] == 0]
+        if free:
+            fixed = [k for k in range(n) if state[k] != 0]
+            rhs = -(a[np.ix_(free, range(n))] @ e) - a[np.ix_(free, fixed)] @ t[fixed]
+            t[free] = np.linalg.solve(a[np.ix_(free, free)], rhs)
+            if np.any(np.abs(t[free]) > h[free] * (1 + 1e-12)):
+                continue
+        best = min(best, float((e + t) @ a @ (e + t)))
+    return best
+
+
+def joint_claim(name: str, v: dict, prefix: str, e: np.ndarray, h: np.ndarray):
+    cov = covariance_pct(v, prefix)
+    d2, d2min = mahalanobis2(e, cov), min_mahalanobis2_in_box(e, h, cov)
+    se = np.sqrt(np.diag(cov))
+    return (name, d2 <= CHI2_3DOF_95,
+            f"Delta chi^2 = e^T C^-1 e = {d2:.2f} (at least {d2min:.2f} within Table 3's print "
+            f"rounding) vs chi^2_3(95 %) = {CHI2_3DOF_95:.2f}; e = " +
+            ", ".join(f"{n} {x:+.2f} %" for n, x in zip(PARAMS, e)) + "; se = " +
+            ", ".join(f"{n} {x:.2f} %" for n, x in zip(PARAMS, se)) +
+            f"; corr(E, rho) = {v[f'{prefix}.corr.E_rho']:+.4f}")
+
+
+def check(v: dict, reference_dir: str) -> list[tuple[str, bool, str]]:
     res = []
+    e, h = table3_errors(reference_dir)
     p = "ident.paper_static"
     r = v[f"{p}.ceres3.corr.E_rho"]
     res.append(("G1 E and rho nearly inseparable under gravity (|r| >= 0.95)", abs(r) >= R_INSEPARABLE,
@@ -135,10 +217,10 @@ def check(v: dict) -> list[tuple[str, bool, str]]:
                     f"se(E) 2 par.: {a:.2f} % static, {b:.2f} % snapshot (authors' supports and load); "
                     f"paper supports: {v['ident.paper_static.ceres2.se_rel_pct.E']:.2f} % static, "
                     f"{v.get('ident.paper_snapshot.ceres2.se_rel_pct.E', float('nan')):.2f} % snapshot"))
-        se = {k: v[f"ident.authors_snapshot.ceres3.se_rel_pct.{k}"] for k in TABLE3_ERROR_PCT}
-        res.append(("S3 Table 3 errors within 2 se of the authors' setting",
-                    all(TABLE3_ERROR_PCT[k] <= 2 * se[k] for k in se),
-                    ", ".join(f"{k}: {TABLE3_ERROR_PCT[k]:.2f} % vs se {se[k]:.2f} %" for k in se)))
+        res.append(joint_claim("S3 Table 3 inside the 95 % region of the authors' setting", v,
+                               "ident.authors_snapshot.ceres3", e, h))
+    res.append(joint_claim("S4 Table 3 inside the 95 % region of the paper's setting", v,
+                           "ident.paper_static.ceres3", e, h))
     return res
 
 
@@ -146,13 +228,15 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("results")
     ap.add_argument("--strict", action="store_true")
+    ap.add_argument("--reference-dir", default=os.path.join(os.path.dirname(os.path.dirname(HERE)),
+                                                            "reference_data"))
     ap.add_argument("--expect-findings", default=None,
                     help="comma-separated claim ids expected to fail (e.g. T1)")
     args = ap.parse_args(argv)
     with open(args.results, encoding="utf-8") as f:
         values = json.load(f)["values"]
     try:
-        res = check(values)
+        res = check(values, args.reference_dir)
     except KeyError as e:
         print(f"bridge_identifiability_claims: the results lack {e}", file=sys.stderr)
         return 2

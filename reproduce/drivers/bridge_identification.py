@@ -6,8 +6,9 @@ Experiment `bridge_identification` of reproduce/manifest.json. The bridge is bui
 control-node displacements at Table 3's real values plus seeded noise, and `femdem identify`
 runs the GA on the paper's objective (Eq. 1: f_v = ln(sum |d_ex - d| + 1e-16)) over Table 3's
 bounds, then the Ceres refinement with its covariance (docs/identification.md). GA settings: the
-authors' call (population 10, 200 generations in full mode, stall limit 500, crossover 0.8),
-migration 0.2 (inactive with one population, errata E08).
+authors' call (population 10, 200 generations in full mode, stall limit 500, crossover 0.8);
+migration fraction (inactive with one population, errata E08) 0.2 as the paper states in the
+paper_text variant, 0.3 as the authors' call has it in the authors_input variant.
 
     /usr/bin/python3 reproduce/drivers/bridge_identification.py --results out.json \
         --mode quick --work-dir /tmp/w --femdem build/solver/cli/femdem \
@@ -39,9 +40,12 @@ the headline run's timing is kept in seed_<case>.performance.json).
 
 Values: table3.* (headline case), sec3.*, fig8.convergence_generation (first generation whose
 best f_v is within 0.01 of the final best, i.e. the L1 misfit within 1 %), repo.* (the authors'
-GA settings and stored result, side by side), and bid.<variant>.<noise>.* for every case
+GA settings as the authors_input variant ran them, and their stored result side by side), and
+bid.<variant>.<noise>.* for every case
 (names listed in docs/bridge_identification.md). Intervals: the 2.5-97.5 % percentiles of the
-Monte-Carlo estimates of the headline case.
+Monte-Carlo estimates of the headline case. Deviations (results `deviations`): the upper GA
+bound of nu, Table 3's 0.2 where the authors' code has 2 x0 = 0.3 (E07; `--reading
+E07=code_bounds` runs the code's).
 """
 from __future__ import annotations
 
@@ -60,8 +64,8 @@ sys.path.insert(0, HERE)
 from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
 import identify_runs as ir  # noqa: E402
 from bridge_identification_values import (GA_SEED, MC_SEED0, NAMES, NOISE_FRACTION,  # noqa: E402
-                                          NOISE_SEED, TABLE3, case_values, headline_values,
-                                          paper_table3)
+                                          NOISE_SEED, TABLE3, authors_settings_values,
+                                          case_values, headline_values, paper_table3)
 
 EXPERIMENT = "bridge_identification"
 VARIANTS = ("paper_text", "authors_input")
@@ -103,10 +107,15 @@ def parameters(readings: dict) -> list[dict]:
     return out
 
 
-def ga_options(generations: int, seed: int) -> dict:
+# Migration fraction (errata E08: inactive with one population): the paper's 20 % in the
+# paper_text variant, the authors' call's 0.3 in the authors_input variant.
+MIGRATION = {"paper_text": 0.2, "authors_input": 0.3}
+
+
+def ga_options(generations: int, seed: int, variant: str) -> dict:
     return {"population_size": 10, "max_generations": generations,
             "max_stall_generations": 500, "crossover_fraction": 0.8,
-            "migration_fraction": 0.2, "seed": seed}
+            "migration_fraction": MIGRATION[variant], "seed": seed}
 
 
 def shared_start_ga(start: list[float]) -> dict:
@@ -185,7 +194,7 @@ def main() -> int:
         load0 = os.getloadavg()[0]
         runs = {f"seed_{head}": ir.run_identify(
             args.femdem, prob(head_variant, head_noise, NOISE_SEED,
-                              ga_options(args.generations, GA_SEED), threads=2),
+                              ga_options(args.generations, GA_SEED, head_variant), threads=2),
             work, f"seed_{head}", args.reuse and os.path.exists(perf_path))}
         cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         if runs[f"seed_{head}"]["reused"]:   # the figures measured when it ran
@@ -202,9 +211,9 @@ def main() -> int:
               file=sys.stderr)
         # Phase 2: the other fixed-seed runs, the noise-free runs and the epsilon probe (f_v
         # at a perfect fit, the real values, is ln(eps)), two processes at a time.
-        jobs = [(f"seed_{v}_{n}", prob(v, n, NOISE_SEED, ga_options(args.generations, GA_SEED)))
+        jobs = [(f"seed_{v}_{n}", prob(v, n, NOISE_SEED, ga_options(args.generations, GA_SEED, v)))
                 for v in VARIANTS for n in NOISES if f"{v}_{n}" != head]
-        jobs += [(f"free_{v}", prob(v, "none", 0, ga_options(args.generations, GA_SEED)))
+        jobs += [(f"free_{v}", prob(v, "none", 0, ga_options(args.generations, GA_SEED, v)))
                  for v in VARIANTS]
         # Probes (GA generation 0 only, no refinement): the real values (f_v of a perfect fit
         # is ln(eps)), the paper's optimum through our model (Figure 6), and the paper variant
@@ -248,6 +257,7 @@ def main() -> int:
                    "bid.performance.cpu_per_solve_s": perf["cpu_s"] / fm["calls"]})
     h = headline_values(runs, head_variant, head_noise, args.replicates)
     values.update(h["values"])
+    values.update(authors_settings_values(runs, head_noise))
     intervals = h["intervals"]
     # How much contact detection (neighbouring blocks not joined by mortar) changes the paper
     # variant's data: the authors' variant has to run without it.
@@ -263,7 +273,8 @@ def main() -> int:
         "label": "the paper's Table 3 optimum through our model"}
     assumptions = ["E07" + (": nu up to 0.3 (code bounds)" if readings.get("E07")
                             else ": nu up to 0.2 (printed)"),
-                   "E08: migration 0.2, inactive with one population",
+                   "E08: migration 0.2 (paper_text) and 0.3 (authors_input), inactive with "
+                   "one population",
                    "E09: the authors' GA settings (population 10, stall 500, crossover 0.8)",
                    f"E10: headline noise {head_noise}; both readings run",
                    "E11: " + ("the authors' log10 L2 misfit" if readings.get("E11")
@@ -274,9 +285,14 @@ def main() -> int:
                    "A14: contact detection off in the authors_input variant only"]
     if readings.get("E05"):
         assumptions.append("E05: authors_input joint parameters")
+    deviations = {}
+    if readings.get("E07") != "code_bounds":
+        deviations["repo.ga.bound_factor_high"] = (
+            "E07: both variants search Table 3's printed bounds (nu <= 0.2 = 1.33 x0), not the "
+            "code's 2 x0 = 0.3; --reading E07=code_bounds runs the code's")
     wall = time.monotonic() - t_start
     write_results(args.results, EXPERIMENT, args.mode, values, intervals=intervals,
-                  series=series, assumptions=assumptions,
+                  series=series, assumptions=assumptions, deviations=deviations,
                   provenance={"command": sys.argv, "femdem": args.femdem,
                               "seeds": {"noise": NOISE_SEED, "ga": GA_SEED,
                                         "monte_carlo": [MC_SEED0, MC_SEED0 + args.replicates - 1]},

@@ -143,6 +143,26 @@ def paper_table3(problems: list[str]) -> dict:
     return {"optimal": opt, "error": err, "ratio_error": ratio}
 
 
+def authors_settings_values(runs: dict, head_noise: str) -> dict:
+    """The authors' GA settings (reference rows repo.ga.*, lanza.m) as the engine ran them in
+    the authors' input-file variant (its fixed-seed run of the headline noise reading), read
+    from the engine's summary, not from what the driver meant to write."""
+    s = runs[f"seed_authors_input_{head_noise}"]["summary"]
+    g = s["ga"]
+    out = {"repo.ga.population": float(g["population_sizes"][0]),
+           "repo.ga.generations": float(g["max_generations"]),
+           "repo.ga.stall_generations": float(g["max_stall_generations"]),
+           "repo.ga.crossover_fraction": g["crossover_fraction"],
+           "repo.ga.migration_fraction": g["migration_fraction"]}
+    uniform = runs["seed_authors_input_uniform_rms"]["summary"]["measurements"]
+    out["repo.ga.noise_halfwidth"] = 100 * uniform["noise_fraction"] / 2
+    # Bounds as factors of the real value, the smallest over the parameters (the authors' code
+    # has x0/2 and 2 x0 for all; Table 3's nu upper bound 0.2 = 1.33 x0, errata E07).
+    out["repo.ga.bound_factor_low"] = min(p["lower"] / p["true"] for p in s["parameters"])
+    out["repo.ga.bound_factor_high"] = min(p["upper"] / p["true"] for p in s["parameters"])
+    return out
+
+
 def headline_values(runs: dict, head_variant: str, head_noise: str, replicates: int) -> dict:
     """The reference-named values of the headline case (Table 3, Section 3 claims, Figure 8,
     the authors' settings and stored result side by side) and, under "intervals", the 2.5-97.5 %
@@ -169,17 +189,6 @@ def headline_values(runs: dict, head_variant: str, head_noise: str, replicates: 
     out["sec3.migration"] = 100 * s["ga"]["migration_fraction"]
     out["fig8.convergence_generation"] = float(convergence_generation(seed["history"]))
     g = s["ga"]
-    out["repo.ga.population"] = float(g["population_sizes"][0])
-    out["repo.ga.generations"] = float(g["max_generations"])
-    out["repo.ga.stall_generations"] = float(g["max_stall_generations"])
-    out["repo.ga.crossover_fraction"] = g["crossover_fraction"]
-    out["repo.ga.migration_fraction"] = g["migration_fraction"]
-    uniform = runs[f"seed_{head_variant}_uniform_rms"]["summary"]["measurements"]
-    out["repo.ga.noise_halfwidth"] = 100 * uniform["noise_fraction"] / 2
-    # Bounds as factors of the real value, the smallest over the parameters (the authors' code
-    # has x0/2 and 2 x0 for all; Table 3's nu upper bound 0.2 = 1.33 x0, errata E07).
-    out["repo.ga.bound_factor_low"] = min(p["lower"] / p["true"] for p in s["parameters"])
-    out["repo.ga.bound_factor_high"] = min(p["upper"] / p["true"] for p in s["parameters"])
     out["repo.result3.generations"] = float(g["generations"])
     out["repo.result3.evaluations"] = float(g["evaluations"])
     out["repo.result3.objective"] = l2_log10(seed, "model_ga")

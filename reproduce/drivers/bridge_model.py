@@ -106,12 +106,29 @@ def table2_values(model: dict) -> dict:
             "table2.f_t": j["ft"] * 1e-6, "table2.f_s": j["fs"] * 1e-6}
 
 
-def authors_values(model: dict) -> dict:
+# The authors' input file requests 0.1 s (20000 steps of 5e-6 s, actual.y); their run was stopped
+# by the wall clock at 0.0825 s, the builder's default duration (the snapshot reading, A12).
+AUTHORS_DURATION = 0.1
+
+# Values this experiment deliberately does not reproduce, with the record that says why
+# (results `deviations`; the reference rows cite the same record).
+DEVIATIONS = {
+    "repo.bridge.abutment_height":
+        "A15: derived springing height 5 - 4 cos 6 deg = 1.021912 m (exact 12 deg voussoir "
+        "joints), the authors' generator rounds it to 1.022 m (docs/structures.md)",
+    **{f"repo.y.set0.{k}":
+       "E05: one joint set (set 1, --joint-params authors); which joints belong to the authors' "
+       "set 0 is not recorded in the facts available, so it is not modelled"
+       for k in ("f_s", "f_t", "c", "p_f", "G_f")},
+}
+
+
+def authors_values(model: dict, snapshot_time: float) -> dict:
     """The authors' input settings (actual.y, reference rows repo.y.*) as the model built with
-    their reading carries them (--variant authors --joint-params authors --analysis dynamic).
-    Not reported: joint set 0 (the builder has one joint set, docs/structures.md). steps is
-    duration / time step: the builder stops at the stored snapshot time, 0.0825 s, where the
-    authors requested 20000 steps (0.1 s) and their run was stopped by the wall clock."""
+    their reading carries them (--variant authors --joint-params authors --analysis dynamic
+    --duration 0.1, the 20000 steps they requested). Not reported: joint set 0 (the builder has
+    one joint set, DEVIATIONS). snapshot_time: where the package's snapshot reading stops (the
+    builder's default duration, the last frame the authors' run reached)."""
     m, j, a = model["materials"][0], model["interfaces"][0], model["analysis"]
     forces = {ld["force"][1] for ld in model["loads"] if ld["type"] == "nodal"}
     if len(forces) != 1:
@@ -125,7 +142,16 @@ def authors_values(model: dict) -> dict:
             "repo.y.top_node_force": -forces.pop(), "repo.y.time_step": a["time_step"],
             "repo.y.steps": round(a["duration"] / a["time_step"]),
             "repo.y.output_every": round(a["output_interval"] / a["time_step"]),
-            "repo.run.snapshot_time": a["duration"]}
+            "repo.run.snapshot_time": snapshot_time}
+
+
+def run_femdem(command: list[str]) -> bool:
+    """Runs one femdem command; on failure prints the tail of its stderr and returns False."""
+    p = subprocess.run(command, capture_output=True, text=True)
+    if p.returncode != 0:
+        print(f"{EXPERIMENT}: {' '.join(command)} failed: {p.stderr.strip()[-400:]}",
+              file=sys.stderr)
+    return p.returncode == 0
 
 
 def main() -> int:
@@ -140,25 +166,24 @@ def main() -> int:
     if readings.get("E12") == "authors_input":
         cmd += ["--variant", "authors"]
     for c in (cmd, [args.femdem, "run", model_path, "-o", os.path.join(work, "run"), "--quiet"]):
-        p = subprocess.run(c, capture_output=True, text=True)
-        if p.returncode != 0:
-            print(f"{EXPERIMENT}: {' '.join(c)} failed: {p.stderr.strip()[-400:]}",
-                  file=sys.stderr)
+        if not run_femdem(c):
             return 1
     with open(model_path, encoding="utf-8") as f:
         model = json.load(f)
     points, tris, tri_block = read_vtu(os.path.join(work, "run", "vtk", "frame_000000.vtu"))
     values = {k: float(v) for k, v in measure(model, points, tris, tri_block).items()}
     values.update(table2_values(model))
-    authors_path = os.path.join(work, "bridge_authors_input.json")
-    c = [args.femdem, "build", "bridge", "--variant", "authors", "--joint-params", "authors",
-         "--analysis", "dynamic", "--vtk", "no", "-o", authors_path]
-    p = subprocess.run(c, capture_output=True, text=True)
-    if p.returncode != 0:
-        print(f"{EXPERIMENT}: {' '.join(c)} failed: {p.stderr.strip()[-400:]}", file=sys.stderr)
-        return 1
-    with open(authors_path, encoding="utf-8") as f:
-        values.update({k: float(v) for k, v in authors_values(json.load(f)).items()})
+    authors = {}
+    for tag, extra in (("snapshot", []), ("input", ["--duration", str(AUTHORS_DURATION)])):
+        authors_path = os.path.join(work, f"bridge_authors_{tag}.json")
+        if not run_femdem([args.femdem, "build", "bridge", "--variant", "authors",
+                           "--joint-params", "authors", "--analysis", "dynamic", "--vtk", "no",
+                           "-o", authors_path] + extra):
+            return 1
+        with open(authors_path, encoding="utf-8") as f:
+            authors[tag] = json.load(f)
+    values.update({k: float(v) for k, v in authors_values(
+        authors["input"], authors["snapshot"]["analysis"]["duration"]).items()})
     mesh_path = os.path.join(work, "mesh.json")
     with open(mesh_path + ".tmp", "w", encoding="utf-8") as f:
         json.dump({"points": points, "triangles": tris, "triangle_block": tri_block,
@@ -169,7 +194,9 @@ def main() -> int:
           f"nodes, {int(values['sec3.control_nodes'])} control nodes", file=sys.stderr)
     write_results(args.results, EXPERIMENT, args.mode, values,
                   assumptions=["E12" + (": authors_input" if readings.get("E12")
-                                        else ": paper text"), "A13: plane strain"],
+                                        else ": paper text"), "A13: plane strain",
+                               "A15: derived springing height"],
+                  deviations=DEVIATIONS,
                   provenance={"command": sys.argv, "build": cmd[1:], "mesh": mesh_path})
     return 0
 

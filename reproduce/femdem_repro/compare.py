@@ -7,6 +7,14 @@ Verdicts:
                        numbers) that fails and cites the erratum it is evidence for: a
                        documented inconsistency of the paper, not a defect of ours (a failing
                        relation that cites no erratum is a FAIL: an undocumented inconsistency)
+  deviation            a judged check that fails (or a value not reported) where the driver
+                       declares a deliberate difference (results `deviations`: "E07: note") and
+                       the reference row cites that same errata/assumption id: a documented
+                       configuration difference, counted apart, never a pass. A declared
+                       deviation whose id the row does not cite stays FAIL.
+  reduced budget       quick mode only: a row the manifest lists as a budget of the experiment
+                       (`budget_rows`) that fails because the driver ran the quick budget, where
+                       the full budget would meet the check (e.g. 5 GA generations for 200)
   info                 reported side by side (check info), or an info value not reported
   not checkable        check not_checkable
   not yet reproduced   the experiment has no driver yet
@@ -20,8 +28,19 @@ from typing import Optional
 from .reference import Row, print_resolution
 
 PASS, FAIL, ERRATUM = "pass", "FAIL", "erratum"
+DEVIATION, REDUCED_BUDGET = "deviation", "reduced budget"
 INFO, NOT_CHECKABLE, NOT_YET = "info", "not checkable", "not yet reproduced"
-VERDICTS = (PASS, FAIL, ERRATUM, INFO, NOT_CHECKABLE, NOT_YET)
+VERDICTS = (PASS, FAIL, ERRATUM, DEVIATION, REDUCED_BUDGET, INFO, NOT_CHECKABLE, NOT_YET)
+
+
+@dataclass
+class Budget:
+    """A reference row that is a run budget: key `key` of the experiment's budgets, run in
+    `mode` with `value` (what the manifest gave the driver), `full` in full mode."""
+    mode: str
+    key: str
+    value: float
+    full: float
 
 
 @dataclass
@@ -32,6 +51,12 @@ class Verdict:
     rel_difference: Optional[float]   # (ours - paper) / |paper|, None if paper == 0
     tolerance: str                    # the check in words, with numbers
     detail: str = ""                  # why it failed, or what was missing
+    cited: str = ""                   # deviation: the errata/assumption id; reduced: the mode
+
+    @property
+    def label(self) -> str:
+        """The verdict as the report shows it: "deviation (E07)", "reduced budget (quick)"."""
+        return f"{self.verdict} ({self.cited})" if self.cited else self.verdict
 
 
 def tolerance_text(row: Row) -> str:
@@ -53,8 +78,45 @@ def tolerance_text(row: Row) -> str:
 
 
 def judge(row: Row, ours: Optional[float], interval: Optional[tuple[float, float]],
-          implemented: bool) -> Verdict:
-    """ours/interval: what the driver reported (None if not reported)."""
+          implemented: bool, deviation: Optional[str] = None,
+          budget: Optional[Budget] = None) -> Verdict:
+    """ours/interval: what the driver reported (None if not reported); deviation: the
+    driver's declaration for this value ("E07: note"), budget: set if the row is a budget."""
+    v = _judge(row, ours, interval, implemented)
+    if v.verdict != FAIL:
+        return v
+    if budget is not None:
+        return _budget(row, v, budget)
+    if deviation is not None:
+        return _deviation(row, v, deviation)
+    return v
+
+
+def _deviation(row: Row, v: Verdict, declared: str) -> Verdict:
+    rid, _, note = declared.partition(":")
+    rid, note = rid.strip(), note.strip()
+    if rid not in row.errata:
+        v.detail += (f"; the driver declares deviation {rid}, which this row does not cite "
+                     f"(row cites: {' '.join(row.errata) or 'nothing'})")
+        return v
+    return Verdict(DEVIATION, v.ours, v.difference, v.rel_difference, v.tolerance,
+                   f"{note}; {v.detail}" if note else v.detail, cited=rid)
+
+
+def _budget(row: Row, v: Verdict, b: Budget) -> Verdict:
+    if b.mode == "full" or v.ours is None or v.ours != b.value:
+        return v
+    ok, _ = _judged(row, b.full, None)
+    if not ok:
+        v.detail += f"; the full budget {b.key} = {b.full:g} would not meet the check either"
+        return v
+    return Verdict(REDUCED_BUDGET, v.ours, v.difference, v.rel_difference, v.tolerance,
+                   f"{b.mode} budget {b.key} = {b.value:g}; the full budget {b.full:g} meets "
+                   f"the check", cited=b.mode)
+
+
+def _judge(row: Row, ours: Optional[float], interval: Optional[tuple[float, float]],
+           implemented: bool) -> Verdict:
     tol = tolerance_text(row)
     if row.check == "not_checkable":
         return Verdict(NOT_CHECKABLE, ours, None, None, tol, row.reason)

@@ -76,7 +76,8 @@ def reading_flags(readings: dict[str, str], supported: dict[tuple[str, str], lis
 
 
 def write_results(path: str, experiment: str, mode: str, values: dict, *, intervals=None,
-                  series=None, figures=(), assumptions=(), provenance=None) -> None:
+                  series=None, figures=(), assumptions=(), deviations=None,
+                  provenance=None) -> None:
     """Validates, then writes atomically (a crash never leaves half a file)."""
     data = {"format": FORMAT, "version": VERSION, "experiment": experiment, "mode": mode,
             "values": values, "figures": list(figures), "assumptions": list(assumptions)}
@@ -84,6 +85,8 @@ def write_results(path: str, experiment: str, mode: str, values: dict, *, interv
         data["intervals"] = intervals
     if series:
         data["series"] = series
+    if deviations:
+        data["deviations"] = deviations
     if provenance:
         data["provenance"] = provenance
     problems = validate_results(data, experiment, mode)

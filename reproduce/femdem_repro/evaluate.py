@@ -20,6 +20,7 @@ RUN_FAILED = "run failed"
 class ValueLine:
     row: Row
     verdict: compare.Verdict
+    finding: str = ""   # a FAIL the manifest entry explains as a finding about the paper
 
 
 @dataclass
@@ -59,6 +60,9 @@ class EntryReport:
             c[line.verdict.verdict] += 1
         return c
 
+    def findings(self) -> int:
+        return sum(1 for line in self.lines if line.finding)
+
 
 def _assumptions(ids_and_notes: list[str], errata: dict[str, Record]) -> list[Assumption]:
     out: dict[str, Assumption] = {}
@@ -72,6 +76,15 @@ def _assumptions(ids_and_notes: list[str], errata: dict[str, Record]) -> list[As
             a.note = (a.note + "; " if a.note else "") + note
         out[aid] = a
     return sorted(out.values(), key=lambda a: a.id)
+
+
+def _budget(exp: dict, name: str, res: Optional[dict]) -> Optional[compare.Budget]:
+    """The row's budget if the manifest lists it in the experiment's budget_rows."""
+    key = exp.get("budget_rows", {}).get(name)
+    if key is None or res is None:
+        return None
+    b = exp["budgets"]
+    return compare.Budget(res["mode"], key, float(b[res["mode"]][key]), float(b["full"][key]))
 
 
 def evaluate(manifest: Manifest, refs: ReferenceSet, errata: dict[str, Record],
@@ -92,15 +105,22 @@ def evaluate(manifest: Manifest, refs: ReferenceSet, errata: dict[str, Record],
         rep = EntryReport(entry, eid, exp, status, reason, errors=errs)
         values = (res or {}).get("values", {})
         intervals = (res or {}).get("intervals", {})
+        deviations = (res or {}).get("deviations", {})
+        findings = entry.get("findings", {})
         names = manifest.entry_names(entry, refs)
         for name in names:
             row = refs.rows[name]
             ours = compare.finite_or_none(values.get(name))
             iv = intervals.get(name)
-            v = compare.judge(row, ours, tuple(iv) if iv else None, implemented)
+            dev = deviations.get(name)
+            if dev is not None and dev.partition(":")[0].strip() not in errata:
+                dev = None   # a record that does not exist explains nothing: stays FAIL
+            v = compare.judge(row, ours, tuple(iv) if iv else None, implemented,
+                              deviation=dev, budget=_budget(exp, name, res))
             if implemented and res is None and v.verdict == compare.FAIL:
                 v.detail = "the experiment did not produce results"
-            rep.lines.append(ValueLine(row, v))
+            rep.lines.append(ValueLine(row, v, findings.get(name, "")
+                                       if v.verdict == compare.FAIL else ""))
         known = set(refs.rows)
         rep.extra_values = {k: v for k, v in values.items() if k not in known}
         ids = list(entry.get("assumptions", []))
@@ -126,4 +146,5 @@ def totals(reports: list[EntryReport]) -> dict:
     t["paper_entries"] = len(paper)
     t["paper_entries_reproduced"] = sum(1 for r in paper if r.status == IMPLEMENTED)
     t["not_yet"] = sum(1 for r in reports if r.status == NOT_YET)
+    t["findings"] = sum(r.findings() for r in reports)
     return t

@@ -23,9 +23,9 @@ PAPER_FIGURES = range(1, 14)
 PAPER_TABLES = range(1, 7)
 MODES = ("quick", "full")
 ENTRY_KEYS = {"id", "kind", "number", "caption", "section", "experiment", "status", "reason",
-              "outputs", "plot", "planned_plot", "checks", "assumptions", "notes"}
+              "outputs", "plot", "planned_plot", "checks", "assumptions", "findings", "notes"}
 EXPERIMENT_KEYS = {"title", "status", "reason", "needs", "driver", "planned_driver", "budgets",
-                   "timeout_s", "notes"}
+                   "budget_rows", "timeout_s", "notes"}
 SCRIPT_RE = re.compile(r"^[\w./-]+\.(py|sh)$")
 
 
@@ -43,17 +43,21 @@ class Manifest:
         return self.data.get("entries", [])
 
     def entry_names(self, entry: dict, refs: ReferenceSet) -> list[str]:
-        """The reference value names an entry checks, in file order."""
-        names: list[str] = []
-        for c in entry.get("checks", []):
-            rf = refs.files.get(c.get("file", ""))
-            if rf is None:
-                continue
-            if c.get("all"):
-                names += [r.name for r in rf.rows]
-            else:
-                names += list(c.get("names", []))
-        return names
+        return entry_value_names(entry, refs)
+
+
+def entry_value_names(entry: dict, refs: ReferenceSet) -> list[str]:
+    """The reference value names an entry checks, in file order."""
+    names: list[str] = []
+    for c in entry.get("checks", []):
+        rf = refs.files.get(c.get("file", "")) if isinstance(c, dict) else None
+        if rf is None:
+            continue
+        if c.get("all"):
+            names += [r.name for r in rf.rows]
+        else:
+            names += list(c.get("names", []))
+    return names
 
 
 def load_manifest(path: str) -> Manifest:
@@ -75,7 +79,7 @@ def validate_manifest(m: Manifest, root: str, refs: ReferenceSet, errata_ids=Non
     if not isinstance(exps, dict) or not exps:
         return p + ["manifest: 'experiments' must be a non-empty object"]
     for eid, e in exps.items():
-        p += _validate_experiment(eid, e, root)
+        p += _validate_experiment(eid, e, root, refs)
     entries = m.entries
     if not isinstance(entries, list) or not entries:
         return p + ["manifest: 'entries' must be a non-empty list"]
@@ -105,7 +109,7 @@ def validate_manifest(m: Manifest, root: str, refs: ReferenceSet, errata_ids=Non
     return p
 
 
-def _validate_experiment(eid, e, root) -> list[str]:
+def _validate_experiment(eid, e, root, refs) -> list[str]:
     p: list[str] = []
     where = f"manifest: experiments.{eid}"
     if not re.fullmatch(r"[a-z][a-z0-9_]*", eid):
@@ -135,6 +139,20 @@ def _validate_experiment(eid, e, root) -> list[str]:
         t = e.get("timeout_s")
         if not (isinstance(t, dict) and all(isinstance(t.get(md), (int, float)) for md in MODES)):
             p.append(f"{where}: an implemented experiment needs timeout_s.quick and .full")
+    # budget_rows: reference rows that are run budgets (verdict "reduced budget" in quick mode).
+    rows = e.get("budget_rows", {})
+    if not isinstance(rows, dict):
+        p.append(f"{where}: 'budget_rows' must be an object of value name -> budget key")
+        rows = {}
+    budgets = e.get("budgets") if isinstance(e.get("budgets"), dict) else {}
+    for name, key in rows.items():
+        if name not in refs.rows:
+            p.append(f"{where}: budget_rows: '{name}' is not a reference value")
+        if not all(isinstance(budgets.get(md), dict) and isinstance(budgets[md].get(key),
+                                                                   (int, float))
+                   for md in MODES):
+            p.append(f"{where}: budget_rows: '{name}' -> '{key}' is not a number in both "
+                     f"budgets.quick and budgets.full")
     return p
 
 
@@ -199,4 +217,15 @@ def _validate_entry(e, where, exps, root, refs, errata_ids) -> list[str]:
     for a in e.get("assumptions", []):
         if errata_ids is not None and a not in errata_ids:
             p.append(f"{where}: assumption '{a}' is not in the errata file")
+    # findings: value name -> why its FAIL is a genuine disagreement with the paper (and where
+    # that is explained); only values the entry checks.
+    findings = e.get("findings", {})
+    checked = set(entry_value_names(e, refs))
+    if not (isinstance(findings, dict) and all(isinstance(v, str) and v.strip()
+                                               for v in findings.values())):
+        p.append(f"{where}: 'findings' must be an object of value name -> explanation")
+    else:
+        for n in findings:
+            if n not in checked:
+                p.append(f"{where}: finding '{n}' is not a value this entry checks")
     return p

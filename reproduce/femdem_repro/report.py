@@ -67,6 +67,45 @@ def _reasons(rep: EntryReport) -> list[tuple[str, str]]:
     return list(seen.items())
 
 
+def _verdict_text(line) -> str:
+    """The verdict with its explanation: "deviation (E07) (why; |diff| ...)",
+    "FAIL (finding: why) (|diff| ...)"."""
+    v = line.verdict
+    text = v.label
+    if line.finding:
+        text += f" (finding: {line.finding})"
+    if v.verdict in (compare.FAIL, compare.ERRATUM, compare.DEVIATION, compare.REDUCED_BUDGET) \
+            and v.detail:
+        text += f" ({v.detail})"
+    return text
+
+
+def fails(reports: list[EntryReport]) -> tuple[list, list]:
+    """(findings, unexplained): the FAIL lines the manifest explains as findings about the
+    paper, and the others, as (entry report, line)."""
+    found, other = [], []
+    for rep in reports:
+        for line in rep.lines:
+            if line.verdict.verdict == compare.FAIL:
+                (found if line.finding else other).append((rep, line))
+    return found, other
+
+
+def _why(line) -> str:
+    return f"finding: {line.finding}" if line.finding else f"not a finding: {line.verdict.detail}"
+
+
+def _fail_summary(reports: list[EntryReport]) -> list[str]:
+    found, other = fails(reports)
+    if not found and not other:
+        return []
+    out = [f"**FAIL verdicts: {len(found)} findings** (genuine disagreements with the paper, "
+           f"explained) **and {len(other)} not explained as findings.**", ""]
+    out += [f"- {rep.title} `{ln.row.name}`: paper {_paper(ln)}, ours {fmt(ln.verdict.ours)}; "
+            f"{_why(ln)}" for rep, ln in found + other]
+    return out + [""]
+
+
 def write_markdown(path: str, reports: list[EntryReport], meta: dict) -> None:
     t = totals(reports)
     out = [f"# Reproduction report: {meta['paper']}", "",
@@ -76,6 +115,7 @@ def write_markdown(path: str, reports: list[EntryReport], meta: dict) -> None:
            f"**Paper figures and tables reproduced: {t['paper_entries_reproduced']} of "
            f"{t['paper_entries']}.** Values: " +
            ", ".join(f"{n} {k}" for k, n in t["values"].items()) + ".", ""]
+    out += _fail_summary(reports)
     if t["paper_entries_reproduced"] == 0:
         out += ["No experiment of the paper is reproduced yet: every figure and table below is "
                 "listed with the reason and with the published values it will be checked "
@@ -113,11 +153,9 @@ def write_markdown(path: str, reports: list[EntryReport], meta: dict) -> None:
                     "|---|---|---|---|---|---|---|"]
             for line in rep.lines:
                 v = line.verdict
-                verdict = v.verdict + (f" ({v.detail})" if v.verdict in ("FAIL", "erratum")
-                                       and v.detail else "")
                 out.append("| " + " | ".join(_md_cell(s) for s in (
                     f"`{line.row.name}`", line.row.description, _paper(line), fmt(v.ours),
-                    _diff(v), v.tolerance, verdict)) + " |")
+                    _diff(v), v.tolerance, _verdict_text(line))) + " |")
             out += ["", "Tolerance reasons:", ""]
             for key, text in _reasons(rep):
                 out.append(f"- `{key}`: {text}")
@@ -132,9 +170,10 @@ CSS = """body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 
 table{border-collapse:collapse;margin:.5em 0;font-size:90%}td,th{border:1px solid #bbb;
 padding:3px 6px;vertical-align:top}th{background:#eee}.pass{background:#d8f0d8}
 .FAIL{background:#f6caca;font-weight:bold}.info{background:#eef}.nc{background:#f3f3f3}
-.ny{background:#fff5d6}.err{background:#f3dcf6}img{max-width:100%;border:1px solid #ddd}code{font-size:90%}"""
-VERDICT_CLASS = {"pass": "pass", "FAIL": "FAIL", "erratum": "err", "info": "info",
-                 "not checkable": "nc",
+.ny{background:#fff5d6}.err{background:#f3dcf6}.dev{background:#f8e3c8}.rb{background:#e3eef8}
+img{max-width:100%;border:1px solid #ddd}code{font-size:90%}"""
+VERDICT_CLASS = {"pass": "pass", "FAIL": "FAIL", "erratum": "err", "deviation": "dev",
+                 "reduced budget": "rb", "info": "info", "not checkable": "nc",
                  "not yet reproduced": "ny"}
 
 
@@ -149,6 +188,12 @@ def write_html(path: str, reports: list[EntryReport], meta: dict, output_dir: st
            f"<p><b>Paper figures and tables reproduced: {t['paper_entries_reproduced']} of "
            f"{t['paper_entries']}.</b> Values: " +
            e(", ".join(f"{n} {k}" for k, n in t["values"].items())) + ".</p>"]
+    found, other = fails(reports)
+    if found or other:
+        out.append(f"<p><b>FAIL verdicts: {len(found)} findings and {len(other)} not explained "
+                   "as findings.</b></p><ul>" + "".join(
+                       f"<li>{e(rep.title)} <code>{e(ln.row.name)}</code>: {e(_why(ln))}</li>"
+                       for rep, ln in found + other) + "</ul>")
     if t["paper_entries_reproduced"] == 0:
         out.append("<p>No experiment of the paper is reproduced yet: every figure and table "
                    "is listed with the reason and the published values it will be checked "
@@ -189,8 +234,8 @@ def write_html(path: str, reports: list[EntryReport], meta: dict, output_dir: st
                 cls = VERDICT_CLASS[v.verdict]
                 out.append("<tr>" + "".join(f"<td>{e(s)}</td>" for s in (
                     line.row.name, line.row.description, _paper(line), fmt(v.ours), _diff(v),
-                    v.tolerance)) + f"<td class='{cls}' title='{e(v.detail)}'>{e(v.verdict)}"
-                    f"</td></tr>")
+                    v.tolerance)) + f"<td class='{cls}' title='{e(v.detail)}'>"
+                    f"{e(_verdict_text(line))}</td></tr>")
             out.append("</table><details><summary>tolerance reasons</summary><ul>" +
                        "".join(f"<li><code>{e(k)}</code>: {e(t)}</li>"
                                for k, t in _reasons(rep)) + "</ul></details>")
@@ -211,6 +256,8 @@ def write_json(path: str, reports: list[EntryReport], meta: dict) -> None:
             "assumptions": [a.id for a in rep.assumptions],
             "values": [{"name": ln.row.name, "paper": ln.row.value, "unit": ln.row.unit,
                         "ours": ln.verdict.ours, "verdict": ln.verdict.verdict,
+                        "label": ln.verdict.label, "cited": ln.verdict.cited,
+                        "finding": ln.finding,
                         "tolerance": ln.verdict.tolerance, "detail": ln.verdict.detail}
                        for ln in rep.lines]})
     with open(path, "w", encoding="utf-8") as f:

@@ -10,6 +10,9 @@
                               "label": "..."}},                   optional; read by plot scripts
       "figures":   ["<file written by the driver, relative to the output dir>", ...],  required
       "assumptions": ["E13", "A01: plane stress, t = 0.1 m", ...],  required (may be empty)
+      "deviations": {"<reference value name>": "E07: why the run differs", ...},  optional:
+                   a value the run deliberately does not reproduce, with the errata/assumption
+                   record that explains it (verdict `deviation` if the row cites that record)
       "provenance": {...}                                         optional (command, seed, ...)
     }
 
@@ -24,8 +27,9 @@ import re
 FORMAT = "femdem-reproduce-results"
 VERSION = 1
 KEYS = {"format", "version", "experiment", "mode", "values", "intervals", "series", "figures",
-        "assumptions", "provenance"}
+        "assumptions", "deviations", "provenance"}
 ASSUMPTION_RE = re.compile(r"^([EA]\d\d)(:\s.+)?$")
+DEVIATION_RE = re.compile(r"^([EA]\d\d):\s\S.*$")
 
 
 def _number(x) -> bool:
@@ -75,6 +79,10 @@ def validate_results(data, experiment: str, mode: str) -> list[str]:
     for a in data.get("assumptions", []) if isinstance(data.get("assumptions"), list) else []:
         if isinstance(a, str) and not ASSUMPTION_RE.match(a):
             p.append(f"results: assumption '{a}' must be 'E##' or 'A##', optionally ': note'")
+    deviations = data.get("deviations", {})
+    if not (isinstance(deviations, dict) and all(isinstance(v, str) and DEVIATION_RE.match(v)
+                                                  for v in deviations.values())):
+        p.append("results: 'deviations' must be an object of name -> 'E##: why' or 'A##: why'")
     return p
 
 

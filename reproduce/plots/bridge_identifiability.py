@@ -17,8 +17,6 @@ Writes
 """
 from __future__ import annotations
 
-import argparse
-import json
 import math
 import os
 import sys
@@ -148,17 +146,13 @@ def valley(series: dict, out: str) -> None:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--results", required=True)
-    ap.add_argument("--output-dir", required=True)
-    args = ap.parse_args(argv)
-    with open(args.results, encoding="utf-8") as f:
-        series = json.load(f).get("series", {})
+    res, output_dir = ps.results_and_output_dir(__doc__, argv)
+    series = res.get("series", {})
     if not any(k.startswith("landscape_") for k in series):
         print("bridge_identifiability plot: no landscape series in the results", file=sys.stderr)
         return 1
-    landscape(series, args.output_dir)
-    valley(series, args.output_dir)
+    landscape(series, output_dir)
+    valley(series, output_dir)
     return 0
 
 

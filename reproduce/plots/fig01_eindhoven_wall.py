@@ -16,7 +16,6 @@ written by reproduce/drivers/eindhoven_wall.py).
 """
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import sys
@@ -59,12 +58,7 @@ def shared_edges(pa, pb):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--results", required=True)
-    ap.add_argument("--output-dir", required=True)
-    args = ap.parse_args(argv)
-    with open(args.results, encoding="utf-8") as f:
-        res = json.load(f)
+    res, output_dir = ps.results_and_output_dir(__doc__, argv)
     tables = res["provenance"]["fig1_tables"]
     with open(tables["model"], encoding="utf-8") as f:
         model = json.load(f)
@@ -110,7 +104,7 @@ def main(argv=None) -> int:
         ps.label_axes(ax, ("x", "m"), ("y", "m"))
     ps.finish(ax_j, outside=True)
     fig.tight_layout()
-    ps.save(fig, args.output_dir, STEM)
+    ps.save(fig, output_dir, STEM)
     plt.close("all")
     return 0
 

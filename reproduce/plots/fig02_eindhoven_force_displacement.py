@@ -13,8 +13,6 @@ curve at the same loading duration.
 """
 from __future__ import annotations
 
-import argparse
-import json
 import os
 import sys
 
@@ -27,12 +25,7 @@ STEM = "fig02_eindhoven_force_displacement"
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--results", required=True)
-    ap.add_argument("--output-dir", required=True)
-    args = ap.parse_args(argv)
-    with open(args.results, encoding="utf-8") as f:
-        res = json.load(f)
+    res, output_dir = ps.results_and_output_dir(__doc__, argv)
     readings = {k: s for k, s in res["series"].items() if s.get("group") != "penalty"}
     penalty = {k: s for k, s in res["series"].items() if s.get("group") == "penalty"}
     if penalty:
@@ -60,7 +53,7 @@ def main(argv=None) -> int:
         ps.finish(ax2, legend=False)
         ax2.legend(loc="lower right", frameon=False, fontsize=6)
     fig.tight_layout()
-    ps.save(fig, args.output_dir, STEM)
+    ps.save(fig, output_dir, STEM)
     return 0
 
 

@@ -12,81 +12,75 @@ if(NOT DEFINED FEMDEM_PYTHON)
   set(FEMDEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib and numpy")
 endif()
 
+# One Python test: femdem_repro_test(NAME <name> LABEL <label> SCRIPT <file.py> [ARGS ...]
+# [TIMEOUT s] [FIXTURES_SETUP f] [FIXTURES_REQUIRED f] [SKIP_RETURN_CODE n]). Every test runs
+# with the source tree (FEMDEM_SOURCE_DIR) and matplotlib's Agg backend.
+function(femdem_repro_test)
+  cmake_parse_arguments(T "" "NAME;LABEL;SCRIPT;TIMEOUT;FIXTURES_SETUP;FIXTURES_REQUIRED;SKIP_RETURN_CODE"
+                        "ARGS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_test(NAME ${T_NAME} COMMAND ${FEMDEM_PYTHON} ${T_SCRIPT} ${T_ARGS})
+  set_tests_properties(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "FEMDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+  foreach(prop FIXTURES_SETUP FIXTURES_REQUIRED SKIP_RETURN_CODE)
+    if(DEFINED T_${prop})
+      set_tests_properties(${T_NAME} PROPERTIES ${prop} ${T_${prop}})
+    endif()
+  endforeach()
+endfunction()
+
+# A driver in quick mode (test <experiment>_quick, results in the build tree), then its claims
+# checker (test <experiment>_claims) with the claims expected to fail (findings).
+function(femdem_repro_driver_and_claims experiment expected_findings)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${experiment})
+  femdem_repro_test(NAME ${experiment}_quick LABEL paper TIMEOUT 300
+    SCRIPT ${PROJECT_SOURCE_DIR}/reproduce/drivers/${experiment}.py
+    ARGS --mode quick --femdem $<TARGET_FILE:femdem> --results ${out}/results.json
+         --work-dir ${out}/work
+    FIXTURES_SETUP ${experiment}_results)
+  femdem_repro_test(NAME ${experiment}_claims LABEL paper
+    SCRIPT ${PROJECT_SOURCE_DIR}/reproduce/checks/${experiment}_claims.py
+    ARGS ${out}/results.json --expect-findings ${expected_findings}
+    FIXTURES_REQUIRED ${experiment}_results)
+endfunction()
+
 foreach(t manifest reference_data compare report plotting identifiability flow_descriptions)
-  add_test(NAME reproduce_${t}
-           COMMAND ${FEMDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py)
-  set_tests_properties(reproduce_${t} PROPERTIES
-    LABELS unit TIMEOUT 120 ENVIRONMENT "FEMDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+  femdem_repro_test(NAME reproduce_${t} LABEL unit SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py)
 endforeach()
 
-add_test(NAME reproduce_paper_full
-         COMMAND ${FEMDEM_PYTHON} ${PROJECT_SOURCE_DIR}/reproduce/check_full_run.py
-                 --output-dir ${PROJECT_SOURCE_DIR}/reproduce/output)
-set_tests_properties(reproduce_paper_full PROPERTIES LABELS paper-full SKIP_RETURN_CODE 77)
+femdem_repro_test(NAME reproduce_paper_full LABEL paper-full SKIP_RETURN_CODE 77
+  SCRIPT ${PROJECT_SOURCE_DIR}/reproduce/check_full_run.py
+  ARGS --output-dir ${PROJECT_SOURCE_DIR}/reproduce/output)
 
-# The Eindhoven wall experiment end to end in quick mode (about 30 s): model inputs against the
-# reference data, every target judged, Figures 1-2 drawn (tests/reproduce/test_eindhoven_wall.py).
 if(TARGET femdem)
-  add_test(NAME reproduce_eindhoven_wall
-           COMMAND ${FEMDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_eindhoven_wall.py
-                   $<TARGET_FILE:femdem>)
-  set_tests_properties(reproduce_eindhoven_wall PROPERTIES
-    LABELS paper TIMEOUT 300 ENVIRONMENT "FEMDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
-endif()
+  # The Eindhoven wall experiment end to end in quick mode (about 30 s): model inputs against
+  # the reference data, every target judged, Figures 1-2 drawn.
+  femdem_repro_test(NAME reproduce_eindhoven_wall LABEL paper TIMEOUT 300
+    SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_eindhoven_wall.py ARGS $<TARGET_FILE:femdem>)
 
-# Paper Section 3.1 (Figures 4-5): the bridge parametric driver in quick mode (about 30 s: 20
-# static runs of the 529-triangle bridge), then its qualitative claims. The claims our model
-# contradicts (C2: d not close to 1/E with the penalties fixed; C4: halving or doubling a
-# penalty changes d by 15-20 %; C5: mu has no effect on bonded joints far from yield) are
-# expected findings, explained in
-# docs/bridge_parametric.md: the check fails if one disappears or a new one appears.
-if(TARGET femdem)
-  add_test(NAME bridge_parametric_quick
-           COMMAND ${FEMDEM_PYTHON} ${PROJECT_SOURCE_DIR}/reproduce/drivers/bridge_parametric.py
-                   --mode quick --femdem $<TARGET_FILE:femdem>
-                   --results ${CMAKE_CURRENT_BINARY_DIR}/bridge_parametric/results.json
-                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/bridge_parametric/work)
-  set_tests_properties(bridge_parametric_quick PROPERTIES
-    LABELS paper TIMEOUT 300 FIXTURES_SETUP bridge_parametric_results)
-  add_test(NAME bridge_parametric_claims
-           COMMAND ${FEMDEM_PYTHON} ${PROJECT_SOURCE_DIR}/reproduce/checks/bridge_parametric_claims.py
-                   ${CMAKE_CURRENT_BINARY_DIR}/bridge_parametric/results.json
-                   --expect-findings C2,C4,C5)
-  set_tests_properties(bridge_parametric_claims PROPERTIES
-    LABELS paper FIXTURES_REQUIRED bridge_parametric_results)
-endif()
+  # Paper Section 3.1 (Figures 4-5): the bridge parametric driver in quick mode (about 30 s: 20
+  # static runs of the 529-triangle bridge), then its qualitative claims. The claims our model
+  # contradicts (C2: d not close to 1/E with the penalties fixed; C4: halving or doubling a
+  # penalty changes d by 15-20 %; C5: mu has no effect on bonded joints far from yield) are
+  # expected findings, explained in docs/bridge_parametric.md: the check fails if one
+  # disappears or a new one appears.
+  femdem_repro_driver_and_claims(bridge_parametric C2,C4,C5)
 
-# Identifiability of E and rho from the bridge displacements (issue 6, NOTES item 5): the driver
-# in quick mode (the three static readings, about 70 solver runs and 6 small Ceres problems,
-# 20-40 s), then its claims (reproduce/checks/bridge_identifiability_claims.py: G1-G5 about the
-# paper's setting, V1-V4 verification of the experiment). T1, NOTES item 5's expectation that
-# the authors' top load separates E and rho, is an expected finding (it does not:
-# docs/bridge_identifiability.md): the check fails if it disappears or a new one appears.
-if(TARGET femdem)
-  add_test(NAME bridge_identifiability_quick
-           COMMAND ${FEMDEM_PYTHON} ${PROJECT_SOURCE_DIR}/reproduce/drivers/bridge_identifiability.py
-                   --mode quick --femdem $<TARGET_FILE:femdem>
-                   --results ${CMAKE_CURRENT_BINARY_DIR}/bridge_identifiability/results.json
-                   --work-dir ${CMAKE_CURRENT_BINARY_DIR}/bridge_identifiability/work)
-  set_tests_properties(bridge_identifiability_quick PROPERTIES
-    LABELS paper TIMEOUT 300 FIXTURES_SETUP bridge_identifiability_results)
-  add_test(NAME bridge_identifiability_claims
-           COMMAND ${FEMDEM_PYTHON} ${PROJECT_SOURCE_DIR}/reproduce/checks/bridge_identifiability_claims.py
-                   ${CMAKE_CURRENT_BINARY_DIR}/bridge_identifiability/results.json
-                   --expect-findings T1)
-  set_tests_properties(bridge_identifiability_claims PROPERTIES
-    LABELS paper FIXTURES_REQUIRED bridge_identifiability_results)
-endif()
+  # Identifiability of E and rho from the bridge displacements (issue 6, NOTES item 5): the
+  # driver in quick mode (the three static readings, about 70 solver runs and 6 small Ceres
+  # problems, 20-40 s), then its claims (reproduce/checks/bridge_identifiability_claims.py:
+  # G1-G5 about the paper's setting, V1-V4 verification of the experiment, S4 Table 3 in the
+  # paper's setting). T1, NOTES item 5's expectation that the authors' top load separates E and
+  # rho, is an expected finding (it does not: docs/bridge_identifiability.md); S3 needs the
+  # full run's snapshot readings.
+  femdem_repro_driver_and_claims(bridge_identifiability T1)
 
-# Paper Sections 3.2-3.3 (Table 3, Figures 6-8): the bridge identification in quick mode (GA of
-# 5 generations for both structure variants and both noise readings, 2 Monte-Carlo replicates;
-# about 35 s of CPU, 5.5 min wall at a load average of 16): noise-free recovery within 0.1 %,
-# fixed-seed errors within their 95 % intervals, inputs, figures
-# (tests/reproduce/test_bridge_identification.py).
-if(TARGET femdem)
-  add_test(NAME reproduce_bridge_identification
-           COMMAND ${FEMDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_identification.py
-                   $<TARGET_FILE:femdem>)
-  set_tests_properties(reproduce_bridge_identification PROPERTIES
-    LABELS paper TIMEOUT 900 ENVIRONMENT "FEMDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+  # Paper Sections 3.2-3.3 (Table 3, Figures 6-8): the bridge identification in quick mode (GA
+  # of 5 generations for both structure variants and both noise readings, 2 Monte-Carlo
+  # replicates; about 35 s of CPU, 5.5 min wall at a load average of 16): noise-free recovery
+  # within 0.1 %, fixed-seed errors within their 95 % intervals, inputs, figures.
+  femdem_repro_test(NAME reproduce_bridge_identification LABEL paper TIMEOUT 900
+    SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_bridge_identification.py ARGS $<TARGET_FILE:femdem>)
 endif()

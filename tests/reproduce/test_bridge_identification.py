@@ -18,49 +18,16 @@ Whether the paper's optimum lies in our Monte-Carlo interval is the report's fin
 there with the full run's 20 replicates per case), not this test's: two quick replicates give no
 meaningful interval.
 """
-import json
 import os
-import subprocess
-import sys
-import tempfile
-import unittest
 
-import repro_paths as rp
-from femdem_repro.reference import load_reference_dir
+import quick_run
 
-FEMDEM = sys.argv[1] if len(sys.argv) > 1 else None
-ENTRIES = ("table3", "fig06", "fig07", "fig08")
 CASES = [(v, n) for v in ("paper_text", "authors_input") for n in ("uniform_rms", "gaussian_std")]
 
 
-class BridgeIdentificationTest(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        build_dir = os.path.dirname(os.path.dirname(os.path.dirname(FEMDEM)))
-        cls.proc = subprocess.run(
-            [rp.PYTHON, os.path.join(rp.REPRODUCE, "run_all.py"), "--mode", "quick",
-             "--only", "bridge_identification", "bridge_objective_flowchart",
-             "--build-dir", build_dir, "--output-dir", cls.tmp.name],
-            capture_output=True, text=True, cwd=rp.ROOT)
-        with open(os.path.join(cls.tmp.name, "report.json"), encoding="utf-8") as f:
-            cls.report = json.load(f)
-        with open(os.path.join(cls.tmp.name, "results", "bridge_identification.json"),
-                  encoding="utf-8") as f:
-            cls.results = json.load(f)
-        cls.values = cls.results["values"]
-        cls.refs = load_reference_dir(rp.REFERENCE, [])
-        cls.entries = {e["id"]: e for e in cls.report["entries"] if e["id"] in ENTRIES}
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
-
-    def test_run_completes_without_errors(self):
-        self.assertEqual(self.proc.returncode, 0, self.proc.stderr[-3000:])
-        for eid in ENTRIES:
-            self.assertEqual(self.entries[eid]["status"], "implemented", eid)
-            self.assertEqual(self.entries[eid]["errors"], [], eid)
+class BridgeIdentificationTest(quick_run.QuickRun):
+    EXPERIMENTS = ("bridge_identification", "bridge_objective_flowchart")
+    ENTRIES = ("table3", "fig06", "fig07", "fig08")
 
     def test_noise_free_data_are_recovered_within_0_1_percent(self):
         for v in ("paper_text", "authors_input"):
@@ -117,4 +84,4 @@ class BridgeIdentificationTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(argv=sys.argv[:1], verbosity=2)
+    quick_run.main()

@@ -67,6 +67,71 @@ class JudgeTest(unittest.TestCase):
         self.assertAlmostEqual(v.rel_difference, 0.1, 12)
 
 
+class DeviationAndBudgetTest(unittest.TestCase):
+    """Documented configuration differences and quick-mode budgets: counted apart, never a
+    pass, and only with the record or the budget that explains them."""
+
+    def authors_row(self, errata=("E07",)):
+        # repo.ga.bound_factor_high: the code's 2 x0 against Table 3's 0.2 / 0.15 = 1.33 x0
+        return row("rel", "1e-12", printed="2", value=2.0, role="authors_input", errata=errata)
+
+    def test_declared_deviation_cited_by_the_row(self):
+        v = compare.judge(self.authors_row(), 4 / 3, None, True,
+                          deviation="E07: Table 3's printed bound")
+        self.assertEqual(v.verdict, "deviation")
+        self.assertEqual(v.label, "deviation (E07)")
+        self.assertIn("Table 3's printed bound", v.detail)
+        self.assertIn("|diff|", v.detail)          # the measured difference stays visible
+        self.assertAlmostEqual(v.difference, 4 / 3 - 2, 12)
+
+    def test_deviation_of_a_value_not_reported(self):
+        # repo.y.set0.*: the driver cannot model the authors' second joint set
+        v = compare.judge(self.authors_row(("E05",)), None, None, True,
+                          deviation="E05: one joint set")
+        self.assertEqual(v.label, "deviation (E05)")
+        self.assertIn("did not report", v.detail)
+
+    def test_deviation_the_row_does_not_cite_stays_fail(self):
+        v = compare.judge(self.authors_row(("E05",)), 4 / 3, None, True,
+                          deviation="E07: Table 3's printed bound")
+        self.assertEqual(v.verdict, "FAIL")
+        self.assertIn("does not cite", v.detail)
+        v = compare.judge(self.authors_row(()), 4 / 3, None, True, deviation="E07: x")
+        self.assertEqual(v.verdict, "FAIL")
+
+    def test_undeclared_difference_stays_fail(self):
+        self.assertEqual(compare.judge(self.authors_row(), 4 / 3, None, True).verdict, "FAIL")
+
+    def test_declared_deviation_that_is_met_is_a_pass(self):
+        v = compare.judge(self.authors_row(), 2.0, None, True, deviation="E07: x")
+        self.assertEqual(v.verdict, "pass")
+
+    def budget_row(self):
+        # repo.ga.generations: the authors' 200, abs 0
+        return row("abs", "0", printed="200", value=200.0, role="authors_input")
+
+    def test_quick_budget_that_the_full_budget_meets(self):
+        b = compare.Budget("quick", "generations", 5, 200)
+        v = compare.judge(self.budget_row(), 5.0, None, True, budget=b)
+        self.assertEqual(v.verdict, "reduced budget")
+        self.assertEqual(v.label, "reduced budget (quick)")
+        self.assertIn("generations = 5", v.detail)
+
+    def test_budget_verdict_needs_quick_mode_the_budget_value_and_a_full_budget_that_passes(self):
+        r = self.budget_row()
+        cases = [(compare.Budget("full", "generations", 5, 5), 5.0),       # full mode
+                 (compare.Budget("quick", "generations", 5, 200), 7.0),    # not what was run
+                 (compare.Budget("quick", "generations", 5, 150), 5.0)]    # full fails too
+        for b, ours in cases:
+            self.assertEqual(compare.judge(r, ours, None, True, budget=b).verdict, "FAIL", b)
+        v = compare.judge(r, 5.0, None, True, budget=cases[2][0])
+        self.assertIn("would not meet", v.detail)
+
+    def test_every_verdict_is_counted(self):
+        for name in ("deviation", "reduced budget"):
+            self.assertIn(name, compare.VERDICTS)
+
+
 class ResultsSchemaTest(unittest.TestCase):
     def good(self):
         return {"format": "femdem-reproduce-results", "version": 1, "experiment": "e",
@@ -74,6 +139,9 @@ class ResultsSchemaTest(unittest.TestCase):
 
     def test_good(self):
         self.assertEqual(validate_results(self.good(), "e", "quick"), [])
+        d = self.good()
+        d["deviations"] = {"x.y": "E07: Table 3's printed bound"}
+        self.assertEqual(validate_results(d, "e", "quick"), [])
 
     def test_defects(self):
         cases = [
@@ -86,6 +154,8 @@ class ResultsSchemaTest(unittest.TestCase):
             (lambda d: d.update(assumptions=["plane stress"]), "must be 'E##' or 'A##'"),
             (lambda d: d.update(extra=1), "unknown key 'extra'"),
             (lambda d: d.update(series={"s": {"x": [1, 2], "y": [1]}}), "equal length"),
+            (lambda d: d.update(deviations={"x.y": "E07"}), "'deviations' must be"),
+            (lambda d: d.update(deviations={"x.y": "because"}), "'deviations' must be"),
         ]
         for change, message in cases:
             d = self.good()

@@ -14,51 +14,19 @@ build (argument 1) on a temporary directory and checks the report against refere
 * Figures 1 and 2 are drawn, and the curve of Figure 2 reaches the builder's final beam
   displacement of 3 mm (docs/structures.md Section 2) with a finite reaction at every point.
 """
-import json
 import math
 import os
-import subprocess
-import sys
-import tempfile
-import unittest
 
-import repro_paths as rp
-from femdem_repro.reference import load_reference_dir
-
-FEMDEM = sys.argv[1] if len(sys.argv) > 1 else None
-ENTRIES = ("table1", "fig01", "fig02")
+import quick_run
 
 
-class EindhovenWallTest(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        build_dir = os.path.dirname(os.path.dirname(os.path.dirname(FEMDEM)))
-        cls.proc = subprocess.run(
-            [rp.PYTHON, os.path.join(rp.REPRODUCE, "run_all.py"), "--mode", "quick",
-             "--only", "eindhoven_wall", "--build-dir", build_dir,
-             "--output-dir", cls.tmp.name], capture_output=True, text=True, cwd=rp.ROOT)
-        with open(os.path.join(cls.tmp.name, "report.json"), encoding="utf-8") as f:
-            cls.report = json.load(f)
-        with open(os.path.join(cls.tmp.name, "results", "eindhoven_wall.json"),
-                  encoding="utf-8") as f:
-            cls.results = json.load(f)
-        cls.refs = load_reference_dir(rp.REFERENCE, [])
-        cls.entries = {e["id"]: e for e in cls.report["entries"] if e["id"] in ENTRIES}
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
-
-    def test_run_completes_without_errors(self):
-        self.assertEqual(self.proc.returncode, 0, self.proc.stderr)
-        for eid in ENTRIES:
-            self.assertEqual(self.entries[eid]["status"], "implemented", eid)
-            self.assertEqual(self.entries[eid]["errors"], [], eid)
+class EindhovenWallTest(quick_run.QuickRun):
+    EXPERIMENTS = ("eindhoven_wall",)
+    ENTRIES = ("table1", "fig01", "fig02")
 
     def test_model_inputs_are_the_papers(self):
         n = 0
-        for eid in ENTRIES:
+        for eid in self.ENTRIES:
             for v in self.entries[eid]["values"]:
                 if self.refs.rows[v["name"]].role == "input":
                     self.assertEqual(v["verdict"], "pass", (v["name"], v["detail"]))
@@ -66,7 +34,7 @@ class EindhovenWallTest(unittest.TestCase):
         self.assertEqual(n, 12)  # 6 of Table 1, 5 of Section 2, fig1.prescribed_displacement
 
     def test_targets_are_reported_and_judged(self):
-        for eid in ENTRIES:
+        for eid in self.ENTRIES:
             for v in self.entries[eid]["values"]:
                 row = self.refs.rows[v["name"]]
                 if row.role == "target" and row.check not in ("info", "not_checkable"):
@@ -90,4 +58,4 @@ class EindhovenWallTest(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main(argv=sys.argv[:1], verbosity=2)
+    quick_run.main()

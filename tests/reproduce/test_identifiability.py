@@ -12,6 +12,10 @@ import repro_paths  # noqa: F401  (sets sys.path)
 sys.path.insert(0, os.path.join(repro_paths.REPRODUCE, "drivers"))
 import identifiability_analysis as ia  # noqa: E402
 
+sys.path.insert(0, os.path.join(repro_paths.REPRODUCE, "checks"))
+import bridge_identifiability_claims as claims  # noqa: E402
+import numpy as np  # noqa: E402
+
 
 class IdentifiabilityAnalysisTest(unittest.TestCase):
     def setUp(self):
@@ -85,6 +89,40 @@ class IdentifiabilityAnalysisTest(unittest.TestCase):
         grid = ia.objective_eq1_grid(self.d_ex, [(self.a, self.b)], rhos)
         for r, g in zip(rhos, grid[0]):
             self.assertAlmostEqual(g, ia.objective_eq1(self.d_ex, ia.at_rho(self.a, self.b, r)), delta=1e-9)
+
+
+class JointTable3Test(unittest.TestCase):
+    """Claims S3/S4: the Mahalanobis distance of Table 3's error vector and its minimum over the
+    print-rounding box, against closed forms (diagonal C) and brute force (correlated C)."""
+
+    def test_diagonal_covariance_is_the_sum_of_squared_z_scores(self):
+        e, se = np.array([-2.0, 4.0, 1.0]), np.array([1.0, 2.0, 0.5])
+        c = np.diag(se ** 2)
+        self.assertAlmostEqual(claims.mahalanobis2(e, c), 4.0 + 4.0 + 4.0, places=12)
+        # each coordinate moves towards 0 by its half resolution, independently
+        h = np.array([0.5, 5.0, 0.25])
+        want = ((2.0 - 0.5) / 1.0) ** 2 + 0.0 + ((1.0 - 0.25) / 0.5) ** 2
+        self.assertAlmostEqual(claims.min_mahalanobis2_in_box(e, h, c), want, places=12)
+
+    def test_correlated_box_minimum_matches_a_grid(self):
+        r = np.array([[1.0, 0.6, 0.99], [0.6, 1.0, 0.55], [0.99, 0.55, 1.0]])
+        se = np.array([3.0, 5.0, 2.0])
+        c = r * np.outer(se, se)
+        e, h = np.array([-2.3, -4.0, -2.5]), np.array([0.02, 0.3, 0.02])
+        g = np.linspace(-1, 1, 41)
+        t = np.stack(np.meshgrid(g, g, g, indexing="ij"), axis=-1).reshape(-1, 3) * h
+        x = e + t
+        grid = np.min(np.einsum("ij,jk,ik->i", x, np.linalg.inv(c), x))
+        got = claims.min_mahalanobis2_in_box(e, h, c)
+        self.assertLessEqual(got, grid + 1e-9)           # exact minimum: never above the grid's
+        self.assertGreater(got, grid - 0.02 * grid)      # grid spacing h/20: within 2 %
+        self.assertLess(got, claims.mahalanobis2(e, c))  # rounding can only help here
+
+    def test_quantile(self):
+        # P(chi^2_3 >= x) = erfc(sqrt(x/2)) + sqrt(2x/pi) exp(-x/2) (A&S 26.4.5): 0.05 at 7.8147
+        x = claims.CHI2_3DOF_95
+        q = math.erfc(math.sqrt(x / 2)) + math.sqrt(2 * x / math.pi) * math.exp(-x / 2)
+        self.assertAlmostEqual(q, 0.05, delta=1e-6)   # 6 printed digits of the quantile
 
 
 if __name__ == "__main__":

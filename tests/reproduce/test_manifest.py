@@ -92,6 +92,24 @@ class ManifestTest(unittest.TestCase):
         d["entries"][0]["assumptions"].append("E99")
         self.assertTrue(any("'E99' is not in the errata file" in x for x in self.problems_of(d)))
 
+    def test_bad_budget_rows_are_caught(self):
+        d = copy.deepcopy(self.manifest.data)
+        exp = d["experiments"]["bridge_identification"]
+        exp["budget_rows"] = {"repo.ga.generations": "no_such_budget",
+                              "no.such.value": "generations"}
+        p = self.problems_of(d)
+        self.assertTrue(any("'repo.ga.generations' -> 'no_such_budget'" in x for x in p), p)
+        self.assertTrue(any("'no.such.value' is not a reference value" in x for x in p), p)
+
+    def test_finding_on_a_value_the_entry_does_not_check_is_caught(self):
+        d = copy.deepcopy(self.manifest.data)
+        fig1 = next(e for e in d["entries"] if e["id"] == "fig01")
+        fig1["findings"] = {"table3.optimal.E": "not this entry's value"}
+        self.assertTrue(any("finding 'table3.optimal.E' is not a value this entry checks" in x
+                            for x in self.problems_of(d)))
+        fig1["findings"] = {"fig1.tresca_max": ""}
+        self.assertTrue(any("'findings' must be" in x for x in self.problems_of(d)))
+
     def test_manifest_file_is_plain_json(self):
         with open(rp.MANIFEST, encoding="utf-8") as f:
             self.assertIsInstance(json.load(f), dict)

@@ -9,7 +9,6 @@ import os
 import shutil
 import subprocess
 import tempfile
-import textwrap
 import unittest
 
 import repro_paths as rp
@@ -114,6 +113,9 @@ fake.a,l,relative check,1.00,1,m,m,target,rel,0.01,@r,E01
 fake.b,l,absolute check,4.0,4,m,m,target,abs,0.1,@r,
 fake.c,l,spread check,1.0,1,m,m,target,spread,95,@r,
 fake.d,l,never reported,2,2,m,m,target,info,,@r,
+fake.e,l,documented difference,2,2,-,-,authors_input,rel,1e-12,@r,E01
+fake.f,l,difference the row does not explain,3,3,-,-,authors_input,rel,1e-12,@r,
+fake.g,l,a budget (generations),200,200,-,-,authors_input,abs,0,@r,
 """
 FAKE_ERRATA = """### E01 — a fake erratum
 - **Where:** nowhere
@@ -124,14 +126,19 @@ FAKE_ERRATA = """### E01 — a fake erratum
 FAKE_DRIVER = """import os, sys
 sys.path.insert(0, {reproduce!r})
 from femdem_repro.driver_io import driver_arguments, write_results
-args = driver_arguments("fake", None).parse_args()
+ap = driver_arguments("fake", None)
+ap.add_argument("--generations", type=int, required=True)
+args = ap.parse_args()
 if os.environ.get("FAKE_DRIVER_FAILS"):
     sys.exit(3)
 if os.environ.get("FAKE_DRIVER_SILENT"):
     sys.exit(0)
 print("fake driver progress", file=sys.stderr)
-write_results(args.results, "fake", args.mode, {{"fake.a": 1.005, "fake.b": 4.5, "extra.x": 7}},
+write_results(args.results, "fake", args.mode, {{"fake.a": 1.005, "fake.b": 4.5, "extra.x": 7,
+                                                 "fake.e": 1.5, "fake.f": 2.5,
+                                                 "fake.g": args.generations}},
               intervals={{"fake.c": [0.9, 1.1]}},
+              deviations={{"fake.e": "E01: a fake deviation", "fake.f": "E01: not cited"}},
               series={{"curve": {{"x": [0, 1, 2], "y": [0, 1, 4]}}}},
               assumptions=["E01: fake note"])
 """
@@ -178,14 +185,18 @@ class ContractTest(unittest.TestCase):
         entries[0].update(experiment="fake", status="implemented", reason="",
                           outputs=["fig01_fake.png", "fig01_fake.pdf"],
                           plot={"script": cls.plot, "args": ["{results}", "{output_dir}"]},
-                          checks=[{"file": "bravo2023_fake.csv", "all": True}])
+                          checks=[{"file": "bravo2023_fake.csv", "all": True}],
+                          findings={"fake.b": "a fake finding"})
         cls.manifest_data = {
             "format": "femdem-reproduce-manifest", "version": 1,
             "experiments": {
                 "fake": {"title": "fake", "status": "implemented",
                          "driver": {"command": ["{python}", driver, "--results", "{results}",
-                                                "--mode", "{mode}"]},
-                         "budgets": {"quick": {}, "full": {}},
+                                                "--mode", "{mode}",
+                                                "--generations", "{generations}"]},
+                         "budgets": {"quick": {"generations": 5},
+                                     "full": {"generations": 200}},
+                         "budget_rows": {"fake.g": "generations"},
                          "timeout_s": {"quick": 60, "full": 60}},
                 "later": {"title": "later", "status": "not yet reproduced",
                           "reason": "fixture"}},
@@ -198,14 +209,18 @@ class ContractTest(unittest.TestCase):
         cls.tmp.cleanup()
 
     @classmethod
-    def run_fake(cls, manifest, out, *extra, env=None):
-        path = os.path.join(cls.tmp.name, f"manifest_{os.path.basename(out)}.json")
+    def manifest_path(cls, out):
+        return os.path.join(cls.tmp.name, f"manifest_{os.path.basename(out)}.json")
+
+    @classmethod
+    def run_fake(cls, manifest, out, *extra, env=None, mode="quick"):
+        path = cls.manifest_path(out)
         with open(path, "w") as f:
             json.dump(manifest, f)
         e = dict(os.environ)
         e.update(env or {})
         return subprocess.run([rp.PYTHON, RUN_ALL, "--manifest", path, "--reference-dir",
-                               cls.ref, "--output-dir", out, "--mode", "quick", *extra],
+                               cls.ref, "--output-dir", out, "--mode", mode, *extra],
                               capture_output=True, text=True, check=False, timeout=120, env=e)
 
     @staticmethod
@@ -219,9 +234,10 @@ class ContractTest(unittest.TestCase):
         m["entries"][0].update(experiment="later", status="not yet reproduced",
                                reason="not part of this case", outputs=[], plot=None,
                                checks=[])
+        findings = m["entries"][0].pop("findings")
         m["entries"].append({"id": "fake_check", "kind": "check", "caption": "c",
                              "experiment": "fake", "status": "implemented", "outputs": [],
-                             "plot": None, "assumptions": [],
+                             "plot": None, "assumptions": [], "findings": findings,
                              "checks": [{"file": "bravo2023_fake.csv", "all": True}]})
         return m
 
@@ -233,7 +249,8 @@ class ContractTest(unittest.TestCase):
         self.assertEqual(fig1["status"], "implemented")
         verdicts = {v["name"]: v["verdict"] for v in fig1["values"]}
         self.assertEqual(verdicts, {"fake.a": "pass", "fake.b": "FAIL", "fake.c": "pass",
-                                    "fake.d": "info"})
+                                    "fake.d": "info", "fake.e": "deviation", "fake.f": "FAIL",
+                                    "fake.g": "reduced budget"})
         for ext in ("png", "pdf"):
             self.assertTrue(os.path.isfile(os.path.join(out, f"fig01_fake.{ext}")))
         html = open(os.path.join(out, "report.html")).read()
@@ -242,6 +259,45 @@ class ContractTest(unittest.TestCase):
         self.assertIn("fake note", md)            # the driver's assumption note
         self.assertIn("the fake reading", md)     # the adopted reading from the errata file
         self.assertIn("`extra.x` = 7", md)        # reported values without a reference row
+
+    def test_deviations_budgets_and_findings_are_shown_and_counted_apart(self):
+        out = self.good_out
+        fig1 = {v["name"]: v for v in self.report(out)["entries"][0]["values"]}
+        self.assertEqual(fig1["fake.e"]["label"], "deviation (E01)")
+        self.assertEqual(fig1["fake.g"]["label"], "reduced budget (quick)")
+        self.assertIn("does not cite", fig1["fake.f"]["detail"])   # stays FAIL
+        self.assertEqual(fig1["fake.b"]["finding"], "a fake finding")
+        self.assertEqual(fig1["fake.f"]["finding"], "")
+        t = self.report(out)["totals"]
+        self.assertEqual((t["values"]["deviation"], t["values"]["reduced budget"],
+                          t["values"]["FAIL"], t["findings"]), (1, 1, 2, 1))
+        md = open(os.path.join(out, "report.md")).read()
+        self.assertIn("deviation (E01) (a fake deviation;", md)
+        self.assertIn("reduced budget (quick) (quick budget generations = 5", md)
+        self.assertIn("FAIL (finding: a fake finding)", md)
+        self.assertIn("**FAIL verdicts: 1 findings**", md)
+        self.assertIn("`fake.b`: paper 4.0 m, ours 4.5; finding: a fake finding", md)
+        html = open(os.path.join(out, "report.html")).read()
+        self.assertIn("class='dev'", html)
+        self.assertIn("class='rb'", html)
+
+    def test_full_run_check_fails_on_findings_and_lists_them_apart(self):
+        out = os.path.join(self.tmp.name, "full")
+        p = self.run_fake(self.without_plot(), out, mode="full")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("run_all: total time", p.stderr)    # with the progress, not only stdout
+        fake = {v["name"]: v["verdict"] for v in self.report(out)["entries"][-1]["values"]}
+        self.assertEqual(fake["fake.g"], "pass")          # full budget: 200 generations
+        c = subprocess.run([rp.PYTHON, os.path.join(rp.REPRODUCE, "check_full_run.py"),
+                            "--output-dir", out, "--manifest", self.manifest_path(out),
+                            "--reference-dir", self.ref],
+                           capture_output=True, text=True, check=False, timeout=60)
+        self.assertEqual(c.returncode, 1, c.stdout + c.stderr)
+        self.assertIn("1 FAILs are findings", c.stdout)
+        self.assertIn("1 are not explained as findings", c.stdout)
+        self.assertIn("FAIL (finding) fake_check: fake.b", c.stdout)
+        self.assertIn("FAIL fake_check: fake.f", c.stdout)
+        self.assertNotIn("fake.e", c.stdout)               # a deviation is not a failure
 
     def test_strict_fails_on_a_failed_check(self):
         m = self.without_plot()
