@@ -2,6 +2,7 @@
 #include "mechanics/contact_suppression.h"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <utility>
 
@@ -30,13 +31,26 @@ JointContactSuppression::JointContactSuppression(const Mesh& mesh, const std::ve
 
   // The (node, edge) combinations of every segment, then one table entry per distinct one.
   std::vector<std::vector<std::pair<int, int>>> covers(ns);
+  // Covers node against local edge `edge` of `block`, and against the block's other edge at an
+  // end vertex of that edge on which the node sits in the reference geometry (see the header).
+  const auto cover = [&](std::size_t k, int node, int block, int edge) {
+    const std::vector<std::array<int, 2>>& loop = mesh.blocks[block].boundary_edges;
+    const std::array<int, 2>& e = loop[edge];
+    covers[k].emplace_back(node, edge_begin_[block] + edge);
+    const double tol = kParamTol * (mesh.nodes[e[1]] - mesh.nodes[e[0]]).norm();
+    for (int end = 0; end < 2; ++end) {
+      if (!((mesh.nodes[node] - mesh.nodes[e[end]]).norm() <= tol)) continue;
+      for (std::size_t j = 0; j < loop.size(); ++j)
+        if (static_cast<int>(j) != edge && loop[j][1 - end] == e[end])
+          covers[k].emplace_back(node, edge_begin_[block] + static_cast<int>(j));
+    }
+  };
   for (std::size_t k = 0; k < ns; ++k) {
     const InterfaceSegment& s = mesh.interfaces[k];
-    const int ga = edge_begin_[s.block_a] + s.edge_a, gb = edge_begin_[s.block_b] + s.edge_b;
-    if (within(0.0, s.sa0, s.sa1)) covers[k].emplace_back(s.a0, gb);
-    if (within(1.0, s.sa0, s.sa1)) covers[k].emplace_back(s.a1, gb);
-    if (within(0.0, s.sb0, s.sb1)) covers[k].emplace_back(s.b0, ga);
-    if (within(1.0, s.sb0, s.sb1)) covers[k].emplace_back(s.b1, ga);
+    if (within(0.0, s.sa0, s.sa1)) cover(k, s.a0, s.block_b, s.edge_b);
+    if (within(1.0, s.sa0, s.sa1)) cover(k, s.a1, s.block_b, s.edge_b);
+    if (within(0.0, s.sb0, s.sb1)) cover(k, s.b0, s.block_a, s.edge_a);
+    if (within(1.0, s.sb0, s.sb1)) cover(k, s.b1, s.block_a, s.edge_a);
   }
   std::vector<std::vector<int>> edges_of_node(mesh.num_nodes());
   for (const auto& c : covers)

@@ -9,6 +9,14 @@
 // portion [sa0, sa1], against master edge b; and symmetrically the end nodes of b within
 // [sb1, sb0] against edge a. Nodes beyond the matched portion (a long edge over two blocks in
 // running bond) stay free to contact other edges.
+// A covered end node that sits on an end vertex v of its master edge (reference geometry) is
+// also covered against the master's other edge at v: at a kink of the master boundary (the
+// bridge's spandrel bricks cut along the arch's extrados, whose voussoir midpoint vertex lies
+// on such a kink) the node's projection passes from one edge to the other under sub-micrometre
+// motions. Without this the node would alternate between the joint alone (covered edge) and
+// the joint plus a penalty contact on the neighbouring edge whose tributary length comes from
+// the slave edge the joint already carries: a jump of the residual by p_n g w (about 20 kPa x
+// 0.23 m on the bridge) that made Newton cycle without converging at E = 64 GPa.
 #pragma once
 #include <vector>
 

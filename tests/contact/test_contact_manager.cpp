@@ -283,6 +283,50 @@ TEST(ContactManager, IntactJointsSuppressTheirContacts) {
   EXPECT_NEAR(block_resultant(m, 1, f).y(), kPressure * kThickness, 1e-9 * kPressure * kThickness);
 }
 
+// A joint's end node on a kink of its master's boundary (the bridge's voussoir midpoint node
+// under a cut spandrel brick): the master (block 0) has a reflex vertex at (1, 1) between its
+// bonded top edge 3, (1,1)-(0,1), and edge 2, (2,1.1)-(1,1); the slave (block 1) is bonded
+// along (0,1)-(1,1). Moved right and down, the slave's corner node projects on edge 2. While the
+// joint is intact it carries that node (contact_suppression.h): no contact on edge 2, whose
+// tributary length would come from the bonded slave edge; once broken, contact takes over.
+TEST(ContactManager, IntactJointCoversItsEndNodeOnTheMastersNextEdgeAtAKink) {
+  Mesh m;
+  test::add_polygon_block(m, Polygon{{0, 0}, {2, 0}, {2, 1.1}, {1, 1}, {0, 1}});  // nodes 0-4
+  test::add_rectangle(m, 0, 1, 1, 2);                                             // nodes 5-8
+  InterfaceSegment seg;  // master edge 3 (nodes 3, 4) with slave edge 0 (nodes 5, 6)
+  seg.block_a = 0;
+  seg.block_b = 1;
+  seg.edge_a = 3;
+  seg.edge_b = 0;
+  seg.a0 = 3;
+  seg.a1 = 4;
+  seg.b0 = 5;
+  seg.b1 = 6;
+  seg.sa0 = 0.0;
+  seg.sa1 = 1.0;
+  seg.sb0 = 1.0;
+  seg.sb1 = 0.0;
+  seg.length = 1.0;
+  m.interfaces.push_back(seg);
+  auto joints = std::make_shared<JointContactSuppression>(m);
+  EXPECT_TRUE((*joints)(6, 0, 3));   // the bonded edge, as before
+  EXPECT_TRUE((*joints)(6, 0, 2));   // the master's other edge at the kink
+  EXPECT_FALSE((*joints)(6, 0, 1));  // not at that vertex
+  EXPECT_TRUE((*joints)(3, 1, 1));   // the master's end node likewise on the slave's side edge
+  ContactManager cm = make_manager(m);
+  cm.set_suppression([joints](int s, int b, int e) { return (*joints)(s, b, e); });
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * m.num_nodes());
+  translate_block(m, 1, Vec2(0.01, -kDelta), u);  // node 6 at (1.01, 1 - kDelta): below edge 2
+  EXPECT_EQ(node_forces(cm, u).norm(), 0.0);
+  EXPECT_TRUE(cm.contacts().empty());
+  joints->set_intact(0, false);
+  node_forces(cm, u);
+  bool on_edge_2 = false;
+  for (const ContactRecord& r : cm.contacts())
+    on_edge_2 |= r.slave_node == 6 && r.master_block == 0 && r.master_edge == 2 && r.gap < 0.0;
+  EXPECT_TRUE(on_edge_2);
+}
+
 TEST(ContactManager, NeighbourMapIgnoresBlocksThatWereApart) {
   // Ground, a block on it, and a block hovering 1 m above the ground that is then dropped into it.
   Mesh m;
