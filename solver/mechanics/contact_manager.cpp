@@ -34,6 +34,10 @@ ContactManager::ContactManager(const Mesh& mesh, double thickness, const Contact
   }
   if (settings_.search == ContactSettings::Search::InitialNeighbours)
     neighbour_map_ = initial_neighbour_pairs(boundary_, mesh.nodes, settings_.neighbour_gap);
+  // Before the first commit the committed state is the reference configuration (u = 0), with
+  // no contact history: a contact closing in the first increment (the first load step, the
+  // first time step from a displaced start) is anchored where it touched, like any other.
+  x_committed_ = mesh.nodes;
 }
 
 ContactManager ContactManager::for_model(const Model& model, const Mesh& mesh, ContactManagerOptions options) {
@@ -132,9 +136,9 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
 
       // History: the committed anchor carried to the current edge when the contact was already
       // closed in the committed state; a contact that closes now is anchored where it touched.
-      // The tributary length is frozen when the contact starts.
-      // Without a committed configuration (the first increment) the anchor is the current
-      // projection: it moves with the node, and the contact carries no tangential traction.
+      // The tributary length is frozen when the contact starts. Otherwise (not penetrating, or a
+      // carried anchor on another boundary loop) the anchor is the current projection: it moves
+      // with the node, and the contact carries no tangential traction.
       double xi_anchor = nc.xi;
       bool anchor_follows_node = true;
       double tributary = nc.tributary;
@@ -146,7 +150,7 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
           xi_anchor = carried;
           anchor_follows_node = false;
         }
-      } else if (nc.gap < 0.0 && !x_committed_.empty()) {
+      } else if (nc.gap < 0.0) {
         xi_anchor = touch_anchor(slave_node, me.n0, me.n1, nc.xi, nc.gap);
         anchor_follows_node = false;
       }
@@ -200,15 +204,27 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
 }
 
 double ContactManager::touch_anchor(int slave_node, int n0, int n1, double xi, double gap) const {
-  // Stick begins where the node touched the master edge, not where the evaluation finds it:
-  // with the relative motion taken linear over the increment from the committed configuration
-  // (c) to the current one, the gap g_c (1 - lambda) + g lambda vanishes at
-  // lambda = g_c / (g_c - g), and the anchor is the projection parameter there. Without this,
-  // every contact that closes would carry no tangential force in its first increment (a lost
-  // friction impulse w mu |tn| dt per landing in explicit dynamics). A node already
-  // penetrating in the committed state (a contact released by a joint handover) touched at
-  // the start of the increment, lambda = 0.
-  if (x_committed_.empty()) return xi;  // no committed configuration yet
+  // Stick begins where the node touched the master segment, not where the evaluation finds it.
+  // The relative motion is taken linear over the increment, from the committed configuration
+  // (c; the reference before the first commit) to the current one: in the segment's frame the
+  // node moves on the straight line (xi_c, g_c) -> (xi, g), lambda in [0, 1]. The anchor is
+  // the point where that line enters the segment's contact zone
+  //     Z = { g <= 0, lo <= xi <= hi },   lo = min(0, xi), hi = max(1, xi)
+  // (the segment, widened to contain the current projection, which the narrow phase accepts
+  // within the corner tolerance or behind a reflex vertex). Z is convex and holds the current
+  // point, so the line enters it once, at the larger of the two entry parameters:
+  //     g <= 0     from lambda_g = g_c / (g_c - g) if g_c > 0 (the gap's sign change), else 0;
+  //     xi in range from where xi(lambda) crosses lo or hi, else 0.
+  // Equivalently, the point at lambda_g clamped to [lo, hi]. Cases:
+  //  - landing on the face (g_c > 0, touch point on the segment): xi_a = xi_c + lambda_g (xi - xi_c);
+  //  - penetrating the segment already in the committed state (g_c <= 0, xi_c in range: a
+  //    contact released by a joint handover): lambda = 0, xi_a = xi_c;
+  //  - arriving over an end (xi_c off the segment: a node beside a convex master corner, whose
+  //    line gap g_c may be negative without its having penetrated the segment, or a gap
+  //    changing sign off the segment): xi_a = that end, the slip being the travel along the
+  //    segment since.
+  // Without the anchor every contact that closes would carry no tangential force in its first
+  // increment (a lost friction impulse w mu |tn| dt per landing in explicit dynamics).
   const Vec2 xs = x_committed_[slave_node], x1 = x_committed_[n0];
   const Vec2 d = x_committed_[n1] - x1;
   const double L2 = d.squaredNorm();
@@ -216,8 +232,8 @@ double ContactManager::touch_anchor(int slave_node, int n0, int n1, double xi, d
   const Vec2 n(d.y(), -d.x());  // the master's outward normal, times L
   const double xi_c = (xs - x1).dot(d) / L2;
   const double g_c = (xs - x1).dot(n) / std::sqrt(L2);
-  const double lambda = g_c > 0.0 ? g_c / (g_c - gap) : 0.0;
-  return xi_c + lambda * (xi - xi_c);
+  const double lambda_g = g_c > 0.0 ? g_c / (g_c - gap) : 0.0;
+  return std::clamp(xi_c + lambda_g * (xi - xi_c), std::min(0.0, xi), std::max(1.0, xi));
 }
 
 void ContactManager::commit() {

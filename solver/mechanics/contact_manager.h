@@ -15,7 +15,7 @@
 // anchor survives across Newton iterations, time steps and switches from one master edge to the
 // next (the anchor is carried to the new edge as an arc length along the master boundary).
 // A contact whose gap reaches the activation distance is dropped at commit (it opened); a new
-// one starts with its anchor at the projection point (zero tangential force).
+// one is anchored where it touched the master segment during the increment (touch_anchor).
 //
 // Weight of one contact: w = effective tributary length (contact_narrow_phase.h) x thickness
 // x 1/2 (two-pass symmetry). Penalties are per unit area [N/m^3], so a node force is
@@ -129,9 +129,12 @@ class ContactManager {
   // The committed anchor expressed on `edge` (arc length along the master boundary), or NaN
   // when the two edges are not on one boundary loop.
   double anchor_on_edge(const Anchor& a, int edge, const std::vector<Vec2>& x) const;
-  // Stick anchor of a contact that closes in this increment (gap < 0 now, not penetrating in
-  // the committed state): the projection parameter on edge (n0, n1) at the point where the gap
-  // changed sign, the relative motion taken linear from the committed positions.
+  // Stick anchor of a contact that closes in this increment (gap < 0 now, no closed contact
+  // in the committed state) on edge (n0, n1): the projection parameter at the point where the
+  // relative path, taken linear from the committed positions, entered the segment's contact
+  // zone (the gap's sign change, clamped to the segment; the committed projection if the node
+  // already penetrated the segment). Depends on the current (xi, gap), but is a constant of
+  // the evaluation for the tangent (not differentiated).
   double touch_anchor(int slave_node, int n0, int n1, double xi, double gap) const;
 
   const Mesh& mesh_;
@@ -153,7 +156,7 @@ class ContactManager {
   int rebuilds_ = 0;
 
   std::unordered_map<std::uint64_t, Anchor> committed_;
-  std::vector<Vec2> x_committed_;  // node positions of the committed evaluation (empty before)
+  std::vector<Vec2> x_committed_;  // node positions of the committed evaluation (reference before)
   std::vector<Vec2> x_trial_;      // node positions of the last evaluation
   double dissipated_committed_ = 0.0;
   std::vector<ContactRecord> trial_;

@@ -6,6 +6,7 @@ femdem_add_gtest(NAME test_analysis_verification LABEL verification SOURCES
   test_femdem_forward_model.cpp
   test_friction_dynamics.cpp
   test_joint_contact_handover.cpp
-  test_bridge_static_contact.cpp)
+  test_bridge_static_contact.cpp
+  test_static_touch_anchor.cpp)
 femdem_add_gtest(NAME test_analysis_unit LABEL unit SOURCES
   test_forward_model_snapshot.cpp)

@@ -51,9 +51,9 @@ TEST_P(StiffBridgeWithContact, ConvergesLikeTheContactFreeSolve) {
   EXPECT_LE(with.iterations, without.iterations + 1) << with.message;
   // Contact only adds penalties between blocks that are not bonded: the control-point
   // displacements stay close to the contact-free ones. Measured (largest control-point
-  // difference over the largest displacement): 3.1e-4 at 32 GPa (8.1e-4 before the fix, the
-  // spurious kink contacts included), 1.3e-3 at 64, 2.4e-3 at 96, 2.2e-3 at 128 GPa (the
-  // fixed contact penalties weigh more against stiffer stone); the bound is twice the largest.
+  // difference over the largest displacement): 2.6e-4 at 32 GPa (8.1e-4 with the spurious
+  // kink contacts), 1.0e-3 at 64, 2.0e-3 at 96, 3.0e-3 at 128 GPa (the fixed contact
+  // penalties weigh more against stiffer stone); the bound is 1.7 times the largest.
   double largest = 0.0, difference = 0.0;
   for (std::size_t i = 0; i < with.control_displacements.size(); ++i) {
     largest = std::max(largest, without.control_displacements[i].norm());
@@ -67,6 +67,41 @@ INSTANTIATE_TEST_SUITE_P(Section3, StiffBridgeWithContact, ::testing::Values(32e
                          [](const ::testing::TestParamInfo<double>& info) {
                            return "E" + std::to_string(static_cast<int>(info.param / 1e9)) + "GPa";
                          });
+
+// Parameter points of the identification's search box (Table 3) at which, with contacts that
+// close in the first load step anchored where they touched (touch anchor from the reference,
+// docs/mechanics.md Section 5) but without the kink suppression, the bridge found no
+// equilibrium (22 of 126 scanned points): the spurious kink contacts then carried friction.
+// They converge like the contact-free solve.
+struct ScanPoint {
+  double E, nu, rho;
+  bool authors;
+};
+
+class BridgeScanPoint : public ::testing::TestWithParam<ScanPoint> {};
+
+TEST_P(BridgeScanPoint, ConvergesInAsManyIterationsAsWithoutContact) {
+  const ScanPoint p = GetParam();
+  builders::BridgeOptions o;
+  o.E = p.E;
+  o.nu = p.nu;
+  o.rho = p.rho;
+  o.vtk = false;
+  if (p.authors) o.variant = builders::BridgeOptions::Variant::Authors;
+  Model m = read_model_json(builders::to_model_json(builders::build_bridge_model(o, "test")), "bridge.json");
+  const RunResult with = solve(m);
+  m.contact.enabled = false;
+  const RunResult without = solve(m);
+  ASSERT_TRUE(without.success) << without.message;
+  ASSERT_TRUE(with.success) << with.message;
+  EXPECT_EQ(with.steps, 1);
+  EXPECT_LE(with.iterations, without.iterations + 1);  // as above
+}
+
+INSTANTIATE_TEST_SUITE_P(IdentificationBox, BridgeScanPoint,
+                         ::testing::Values(ScanPoint{16e9, 0.15, 2500, false}, ScanPoint{32e9, 0.075, 2500, false},
+                                           ScanPoint{56e9, 0.075, 1250, false}, ScanPoint{24e9, 0.15, 5000, true},
+                                           ScanPoint{64e9, 0.3, 5000, true}));
 
 }  // namespace
 }  // namespace femdem

@@ -222,36 +222,6 @@ TEST(ContactManager, OpeningDropsTheContactAndClosingStartsAfresh) {
   EXPECT_EQ(cm.contacts().size(), 4u);
 }
 
-// A contact that closes during an increment sticks from the point where its gap changed sign,
-// not from where the evaluation finds it: the upper block, lifted to a gap of 2 delta, comes
-// down to a penetration of delta while moving by dx, so it touched after 2/3 of the increment
-// and its elastic slip is dx / 3. In stick the friction force is pt dx / 3 per unit area; far
-// into slip it is the full Coulomb force mu N at once (anchoring at the current projection
-// would give zero in this first increment: a lost friction impulse for every landing).
-TEST(ContactManager, AClosingContactIsAnchoredWhereItTouched) {
-  const double N = kPressure * kThickness;  // normal force on the 1 m face [N]
-  for (const double dx : {0.6 * kSlipLimit, -0.6 * kSlipLimit, 6.0 * kSlipLimit}) {
-    const Mesh m = pressed_pair(1, 1);
-    ContactManager cm = make_manager(m);
-    Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * m.num_nodes());
-    translate_block(m, 1, Vec2(0.0, 3.0 * kDelta), u);  // open: gap 2 delta
-    node_forces(cm, u);
-    cm.commit();
-    EXPECT_TRUE(cm.contacts().empty());
-    translate_block(m, 1, Vec2(dx, 0.0), u);  // penetration delta, moved by dx
-    const Eigen::VectorXd f = node_forces(cm, u);
-    EXPECT_EQ(cm.contacts().size(), 4u);
-    const double elastic = dx / 3.0;
-    const double expected = std::abs(elastic) <= kSlipLimit ? kLaw.pt * elastic * kThickness : kLaw.mu * N * (dx > 0 ? 1.0 : -1.0);
-    // Round-off: gaps and slips of ~1e-5 m from coordinates of ~1 m.
-    EXPECT_NEAR(-block_resultant(m, 1, f).x(), expected, 1e-9 * N) << "dx = " << dx;
-    EXPECT_NEAR(block_resultant(m, 1, f).y(), N, 1e-9 * N);
-    // Friction work of the increment: mu N times the plastic part of the slip since the touch.
-    const double plastic = std::max(0.0, std::abs(elastic) - kSlipLimit);
-    EXPECT_NEAR(cm.energies().dissipated, kLaw.mu * N * plastic, 1e-9 * kLaw.mu * N * kSlipLimit) << "dx = " << dx;
-  }
-}
-
 TEST(ContactManager, IntactJointsSuppressTheirContacts) {
   Mesh m = pressed_pair(1, 1);
   // The joint segment between the lower top edge (edge 2: (1,.5)-(0,.5)) and the upper bottom
