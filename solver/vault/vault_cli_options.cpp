@@ -25,6 +25,10 @@ builders::OptionTable vault_cli_option_table(VaultCliOptions& o, VaultSubcommand
                {{"max_compressive", StressMeasure::MaxCompressive}, {"von_mises", StressMeasure::VonMises},
                 {"tresca", StressMeasure::Tresca}},
                "block stress sigma_mx compared with sigma_u", "errata A11");
+  t.add_choice("stress-average", s.stress_average,
+               {{"triangle", StressAverage::Triangle}, {"block", StressAverage::Block}},
+               "sigma_mx per triangle (mesh-dependent at the singular corners) or of each block's area-averaged "
+               "stress (regularised, vault_conditions.h)", ours + "; issue 7 point 2");
   t.add_choice("stress-time", o.stress_time, {{"max", std::string("max")}, {"final", std::string("final")}},
                "sigma_mx: maximum over the samples of the run, or the final state only", ours);
   t.add_positive("stable-energy", s.stable_energy, "J", "E_c below this: stable [J per metre]",
@@ -118,7 +122,7 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
 nlohmann::json settings_json(const VaultRunSettings& s) {
   return {{"duration", s.duration}, {"load_ramp_time", s.load_ramp_time}, {"mass_damping", s.mass_damping},
           {"time_step", s.time_step}, {"safety_factor", s.safety_factor}, {"sample_interval", s.sample_interval},
-          {"stress_measure", to_string(s.stress_measure)}, {"stress_max_over_run", s.stress_max_over_run},
+          {"stress_measure", to_string(s.stress_measure)}, {"stress_average", to_string(s.stress_average)}, {"stress_max_over_run", s.stress_max_over_run},
           {"stable_energy", s.stable_energy}, {"sigma_u", s.sigma_u}, {"collapse_energy", s.collapse_energy},
           {"early_exit_on_crack", s.early_exit_on_crack}, {"out_scale", s.out_scale},
           {"out_rule", s.out_rule == OutRule::Adopted ? "adopted" : "literal"},

@@ -69,6 +69,14 @@ VaultRunSettings default_run_settings() {
   return s;
 }
 
+const char* to_string(StressAverage a) {
+  switch (a) {
+    case StressAverage::Triangle: return "triangle";
+    case StressAverage::Block: return "block";
+  }
+  return "?";
+}
+
 double block_stress_measure(StressMeasure m, const std::array<double, 3>& s, double szz) {
   const StressMeasures sm = stress_measures(s, szz);
   switch (m) {
@@ -79,24 +87,48 @@ double block_stress_measure(StressMeasure m, const std::array<double, 3>& s, dou
   return 0.0;
 }
 
-namespace {
-
-// Largest stress measure over the triangles of the assembler's state at u, and its triangle.
-std::pair<double, int> largest_block_stress(const Simulation& sim, const Eigen::VectorXd& u, StressMeasure m) {
-  OutputFrame frame;
-  sim.assembler.fill_frame(u, frame);
-  std::pair<double, int> mx{0.0, -1};
-  for (int t = 0; t < sim.mesh.num_triangles(); ++t) {
-    const double s = block_stress_measure(m, frame.stress[t], frame.szz(t));
-    if (s > mx.first) mx = {s, t};
+LargestStress largest_stress(const Mesh& mesh, const std::vector<std::array<double, 3>>& stress,
+                             const std::vector<double>& szz, StressMeasure measure, StressAverage average) {
+  const int nt = mesh.num_triangles();
+  auto zz = [&szz](int t) { return szz.empty() ? 0.0 : szz[static_cast<std::size_t>(t)]; };
+  auto centroid = [&mesh](int t) {
+    const auto& n = mesh.triangles[static_cast<std::size_t>(t)];
+    return Vec2((mesh.nodes[n[0]] + mesh.nodes[n[1]] + mesh.nodes[n[2]]) / 3.0);
+  };
+  LargestStress mx;
+  if (average == StressAverage::Triangle) {
+    for (int t = 0; t < nt; ++t) {
+      const double s = block_stress_measure(measure, stress[static_cast<std::size_t>(t)], zz(t));
+      if (s > mx.value) mx = {s, t, centroid(t)};
+    }
+    return mx;
+  }
+  // Block: area-weighted mean of {sxx, syy, sxy, szz} and of the centroid over each block's
+  // triangles (the docs of StressAverage give why this is the block's mean stress).
+  const int nb = mesh.num_blocks();
+  std::vector<std::array<double, 4>> sum(static_cast<std::size_t>(nb), {0.0, 0.0, 0.0, 0.0});
+  std::vector<double> area(static_cast<std::size_t>(nb), 0.0);
+  std::vector<Vec2> first_moment(static_cast<std::size_t>(nb), Vec2::Zero());
+  for (int t = 0; t < nt; ++t) {
+    const std::size_t b = static_cast<std::size_t>(mesh.triangle_block[static_cast<std::size_t>(t)]);
+    const double a = triangle_area(mesh, t);
+    const std::array<double, 3>& s = stress[static_cast<std::size_t>(t)];
+    for (int k = 0; k < 3; ++k) sum[b][static_cast<std::size_t>(k)] += a * s[static_cast<std::size_t>(k)];
+    sum[b][3] += a * zz(t);
+    area[b] += a;
+    first_moment[b] += a * centroid(t);
+  }
+  for (int b = 0; b < nb; ++b) {
+    const std::size_t bi = static_cast<std::size_t>(b);
+    if (!(area[bi] > 0.0)) continue;
+    const std::array<double, 3> mean = {sum[bi][0] / area[bi], sum[bi][1] / area[bi], sum[bi][2] / area[bi]};
+    const double s = block_stress_measure(measure, mean, sum[bi][3] / area[bi]);
+    if (s > mx.value) mx = {s, b, Vec2(first_moment[bi] / area[bi])};
   }
   return mx;
 }
 
-Vec2 centroid(const Mesh& mesh, int t) {
-  const auto& n = mesh.triangles[static_cast<std::size_t>(t)];
-  return (mesh.nodes[n[0]] + mesh.nodes[n[1]] + mesh.nodes[n[2]]) / 3.0;
-}
+namespace {
 
 double kinetic_energy(const std::vector<double>& nodal_mass, const Eigen::VectorXd& v) {
   double k = 0.0;
@@ -179,17 +211,17 @@ ConditionOutcome evaluate_condition(const VaultCondition& condition, const Vault
   const std::vector<double>& mass = sim.assembler.nodal_mass();
 
   bool crack_seen = false;
-  double final_stress = 0.0;
-  int final_triangle = -1, max_triangle = -1;
+  LargestStress final_stress;
+  OutputFrame frame;
   DynamicObserver obs;
   obs.energy_interval = std::max(1, static_cast<int>(std::lround(settings.sample_interval / ds.time_step)));
   obs.on_output = [&](double, int, const Eigen::VectorXd& uu, const Eigen::VectorXd&) {
-    const std::pair<double, int> s = largest_block_stress(sim, uu, settings.stress_measure);
-    final_stress = s.first;
-    final_triangle = s.second;
-    if (s.first > out.sigma_mx) {
-      out.sigma_mx = s.first;
-      max_triangle = s.second;
+    sim.assembler.fill_frame(uu, frame);
+    final_stress = largest_stress(sim.mesh, frame.stress, frame.stress_zz, settings.stress_measure,
+                                  settings.stress_average);
+    if (final_stress.value > out.sigma_mx) {
+      out.sigma_mx = final_stress.value;
+      out.sigma_mx_at = final_stress.at;
     }
     crack_seen = crack_seen || out.sigma_mx >= settings.sigma_u;
   };
@@ -229,10 +261,9 @@ ConditionOutcome evaluate_condition(const VaultCondition& condition, const Vault
   // stopped at its crack keeps the E_c it had (it may well be at rest).
   if (out.early_exit && condition.type == 0) out.kinetic_energy = std::max(out.kinetic_energy, settings.collapse_energy);
   if (!settings.stress_max_over_run) {
-    out.sigma_mx = final_stress;
-    max_triangle = final_triangle;
+    out.sigma_mx = final_stress.value;
+    out.sigma_mx_at = final_stress.at;
   }
-  if (max_triangle >= 0) out.sigma_mx_at = centroid(sim.mesh, max_triangle);
   out.stable = out.kinetic_energy < settings.stable_energy;
   out.cracked = out.sigma_mx >= settings.sigma_u;
   out.observed_fulfil = condition.type == 0 ? (out.stable ? 0 : 1) : (out.cracked ? 1 : 0);

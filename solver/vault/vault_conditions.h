@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "builders/vault_builder.h"
+#include "mesh/mesh.h"
 #include "model/model.h"
 
 namespace femdem::vault {
@@ -78,6 +79,22 @@ enum class StressMeasure {
 };
 const char* to_string(StressMeasure m);
 
+// Over what sigma_mx is taken (issue 7, point 2: the triangle maximum is mesh-dependent).
+//   Triangle: the measure of each triangle's constant (CST) stress, maximum over the triangles.
+//     At the clamped springing's intrados corner and at the hinges the elastic solution is
+//     singular, so this maximum grows as the mesh is refined (2.8 MPa with 2 triangles per block,
+//     9.0 MPa with 0.3 m triangles at Table 5 row 2).
+//   Block: the measure of each block's area-averaged stress tensor
+//       sigma_bar_b = sum_t A_t sigma_t / sum_t A_t      (t in block b),
+//     maximum over the blocks. For the CST the area average of the strain is the boundary
+//     integral (1/A) oint sym(u_h (x) n) ds (divergence theorem), so it depends on the boundary
+//     displacements only; at equilibrium it is the block's mean stress (1/A) oint x (x) t ds,
+//     fixed by the interface forces (mean-stress theorem, e.g. Timoshenko & Goodier, 3rd ed.,
+//     art. 88): a regular, mesh-convergent quantity -- the block's mean crushing stress, not a
+//     peak. (The measure is nonlinear, so it is applied to the averaged tensor.)
+enum class StressAverage { Triangle, Block };
+const char* to_string(StressAverage a);
+
 enum class OutRule { Adopted, Literal };  // errata E15
 
 // Everything of a condition run that the paper does not give (errata A07, A09, A11, E15).
@@ -92,6 +109,7 @@ struct VaultRunSettings {
   double safety_factor = 0.5;            // fraction of the critical step when automatic
   double sample_interval = 0.01;         // [s] between kinetic-energy / stress samples
   StressMeasure stress_measure = StressMeasure::MaxCompressive;
+  StressAverage stress_average = StressAverage::Triangle;  // sigma_mx per triangle (default) or block
   bool stress_max_over_run = true;       // sigma_mx: max over all samples (false: final state only)
   double stable_energy = 10.0;           // [J] E_c below this: stable (Section 4.1)
   double sigma_u = 10e6;                 // [Pa] compressive strength (Table 4)
@@ -115,7 +133,8 @@ struct ConditionOutcome {
   double kinetic_energy = 0.0;      // E_c at the end of the run (or at the early exit) [J]
   double max_kinetic_energy = 0.0;  // over the samples [J]
   double sigma_mx = 0.0;            // [Pa], per settings.stress_measure / stress_max_over_run
-  Vec2 sigma_mx_at = Vec2::Zero();  // centroid of the triangle where sigma_mx occurs (reference) [m]
+  Vec2 sigma_mx_at = Vec2::Zero();  // centroid of the triangle (or block, StressAverage::Block)
+                                    //   where sigma_mx occurs (reference) [m]
   bool stable = true;               // E_c < stable_energy
   bool cracked = false;             // sigma_mx >= sigma_u
   int observed_fulfil = 0;          // type 0: !stable, type 1: cracked
@@ -145,6 +164,16 @@ ConditionOutcome evaluate_condition(const VaultCondition& condition, const Vault
 
 // The scalar stress of one triangle: stress {sxx, syy, sxy} and szz [Pa] -> measure [Pa].
 double block_stress_measure(StressMeasure m, const std::array<double, 3>& stress, double szz);
+
+// The largest stress of one state: per triangle or per block-averaged tensor (StressAverage).
+// stress / szz: one entry per triangle of `mesh` (OutputFrame layout); szz may be empty (0).
+struct LargestStress {
+  double value = 0.0;       // [Pa]; 0 when nothing is compressed (MaxCompressive) or no triangle
+  int index = -1;           // triangle (Triangle) or block (Block) where it occurs, -1 if none
+  Vec2 at = Vec2::Zero();   // reference centroid of that triangle or block [m]
+};
+LargestStress largest_stress(const Mesh& mesh, const std::vector<std::array<double, 3>>& stress,
+                             const std::vector<double>& szz, StressMeasure measure, StressAverage average);
 
 // Step 6 alone, from a run's observations.
 double condition_out(const VaultCondition& condition, double kinetic_energy, double sigma_mx,

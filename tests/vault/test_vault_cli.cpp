@@ -46,6 +46,30 @@ TEST(VaultCommand, SfBracketsTheFailureOrSaysItIsCensored) {
   EXPECT_EQ(r["sf"].get<double>(), 0.5 * (lo + hi));
 }
 
+TEST(VaultCommand, ADivergedRunHasNoVerdictAndExitsOne) {
+  // --time-step 2e-4 s is 5.4 x the vault's estimated critical step (3.7e-5 s): the explicit run
+  // diverges (tests/vault/test_vault_conditions.cpp checks the step against the estimate).
+  const fs::path out = scratch_dir() / "diverged.json";
+  fs::remove(out);
+  EXPECT_EQ(run("vault conditions --rows 1 --time-step 2e-4 --json " + out.string()), 1);
+  const nlohmann::json j = read_json(out);
+  EXPECT_TRUE(j["f_v"].is_null());
+  EXPECT_EQ(j["evaluations_failed"], 1);
+  EXPECT_TRUE(j["conditions"][0]["evaluation_failed"].get<bool>());
+  EXPECT_TRUE(j["conditions"][0]["fulfil_observed"].is_null());
+  EXPECT_TRUE(j["conditions"][0]["out"].is_null());
+}
+
+TEST(VaultCommand, StressAverageBlockIsAcceptedAndRecorded) {
+  const fs::path out = scratch_dir() / "block.json";
+  fs::remove(out);
+  ASSERT_EQ(run("vault conditions --rows 2 --stress-average block --json " + out.string()), 0);
+  const nlohmann::json j = read_json(out);
+  EXPECT_EQ(j["settings"]["stress_average"], "block");
+  EXPECT_GT(j["conditions"][0]["sigma_mx"].get<double>(), 0.0);
+  EXPECT_EQ(run("vault conditions --stress-average patch"), 2);
+}
+
 TEST(VaultCommand, BadOptionsAreUsageErrors) {
   const fs::path out = scratch_dir() / "bad.json";
   fs::remove(out);

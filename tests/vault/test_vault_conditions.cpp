@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "analysis/explicit_dynamics.h"
+#include "identification/batch_evaluator.h"
 #include "analysis/simulation.h"
 #include "builders/vault_geometry.h"
 #include "vault/vault_conditions.h"
@@ -136,6 +137,39 @@ TEST(VaultConditionRun, DryJointsCollapseAtRowOneAndTheEarlyExitKeepsTheVerdict)
   EXPECT_FALSE(full.stable);
   EXPECT_GT(full.kinetic_energy, early.kinetic_energy);
   EXPECT_LT(early.steps, full.steps);
+}
+
+TEST(VaultConditionRun, ATimeStepAboveTheCriticalOneDivergesAndIsAFailedEvaluation) {
+  // A real divergence: the fixed step 2e-4 s is 5.4 x the estimated critical step of the
+  // default vault (3.7e-5 s, set by the joint penalties: docs/vault_study.md step 2), beyond
+  // the central-difference limit dt <= 2 / omega_max, so the explicit run blows up.
+  VaultRunSettings s = default_run_settings();
+  const VaultCondition row1 = table5_conditions(Table5Reading::Adopted)[0];
+  {
+    Simulation sim(build_condition_model(row1, table6_optimum(), s));
+    ExplicitSolver probe(sim.model, sim.mesh, sim.assembler, sim.dofs, sim.loads, sim.model.analysis.dynamics);
+    const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(2 * sim.mesh.num_nodes());
+    ASSERT_GT(2e-4, 2.0 * probe.critical_time_step(u0));  // well beyond the limit
+  }
+  s.time_step = 2e-4;
+  s.vault.time_step = s.time_step;
+  const ConditionOutcome o = evaluate_condition(row1, table6_optimum(), s);
+  EXPECT_TRUE(o.diverged);
+  EXPECT_TRUE(o.evaluation_failed);
+  EXPECT_LT(o.end_time, s.duration);  // stopped at the divergence
+  EXPECT_EQ(o.observed_fulfil, -1);   // no verdict: neither collapse nor crack
+  EXPECT_FALSE(o.met);
+  EXPECT_TRUE(std::isnan(o.out));
+  EXPECT_TRUE(std::isnan(vault_objective({o})));
+  // In the GA every individual then fails and gets the engine's penalty (batch_evaluator.h).
+  identification::GaOptions ga;
+  ga.population_sizes = {2};
+  ga.max_generations = 0;
+  ga.seed = 3;
+  ga.threads = 1;
+  const VaultIdentificationResult r = identify_vault({row1}, s, ga, false);
+  EXPECT_EQ(r.ga.stats.failures, 2);
+  EXPECT_EQ(r.ga.best_fitness, identification::kDefaultPenalty);
 }
 
 }  // namespace

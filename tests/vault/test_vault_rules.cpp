@@ -141,3 +141,103 @@ TEST(VaultGaUnits, Table6BoxAndConversionToSi) {
 
 }  // namespace
 }  // namespace femdem::vault
+
+namespace femdem::vault {
+namespace {
+
+// A W x H rectangle [0, W] x [0, H] meshed in nx x ny cells of two triangles (one block).
+Mesh rectangle_mesh(double W, double H, int nx, int ny) {
+  Mesh m;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      m.nodes.emplace_back(W * i / nx, H * j / ny);
+      m.node_block.push_back(0);
+    }
+  auto id = [nx](int i, int j) { return j * (nx + 1) + i; };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      m.triangle_block.push_back(0);
+      m.triangle_block.push_back(0);
+    }
+  m.blocks.resize(1);
+  return m;
+}
+
+// Constant-strain-triangle stress of the nodal displacements u(x) in plane strain (Hooke's law
+// with the Lame constants of E, nu): the test's own CST, independent of the assembler.
+std::vector<std::array<double, 3>> cst_stress(const Mesh& m, double E, double nu, Vec2 (*u)(const Vec2&),
+                                              std::vector<double>* szz) {
+  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), G = E / (2 * (1 + nu));
+  std::vector<std::array<double, 3>> s;
+  for (const auto& t : m.triangles) {
+    const Vec2 &a = m.nodes[t[0]], &b = m.nodes[t[1]], &c = m.nodes[t[2]];
+    const double A2 = (b - a).x() * (c - a).y() - (c - a).x() * (b - a).y();
+    // Shape-function gradients of the linear triangle: dN_k/dx = y_ij / 2A, dN_k/dy = x_ji / 2A.
+    const std::array<Vec2, 3> x = {a, b, c};
+    double exx = 0, eyy = 0, gxy = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Vec2& p = x[(k + 1) % 3];
+      const Vec2& q = x[(k + 2) % 3];
+      const double dNx = (p.y() - q.y()) / A2, dNy = (q.x() - p.x()) / A2;
+      const Vec2 uk = u(x[k]);
+      exx += dNx * uk.x();
+      eyy += dNy * uk.y();
+      gxy += dNy * uk.x() + dNx * uk.y();
+    }
+    s.push_back({lambda * (exx + eyy) + 2 * G * exx, lambda * (exx + eyy) + 2 * G * eyy, G * gxy});
+    szz->push_back(lambda * (exx + eyy));
+  }
+  return s;
+}
+
+constexpr double kKappa = 1e-4;  // [1/m^2] amplitude of the bilinear field below
+// u_x = -kappa x y: eps_xx = -kappa y (compression growing with y), gamma_xy = -kappa x.
+Vec2 bilinear_field(const Vec2& p) { return Vec2(-kKappa * p.x() * p.y(), 0.0); }
+
+TEST(VaultStressAverage, BlockAverageIsTheExactMeanStressOnAnyMeshWhileTheTriangleMaximumGrows) {
+  // The bilinear field is linear along every edge of the rectangle, so the CST's area-averaged
+  // strain (1/A) oint sym(u_h (x) n) ds equals the exact mean strain on every mesh: at the
+  // centroid (W/2, H/2), eps_xx = -kappa H/2, gamma_xy = -kappa W/2 (divergence theorem; the
+  // field is the classic patch of Timoshenko & Goodier's mean-stress argument). The largest
+  // compression of the exact field sits at the corner (W, H), which the triangle maximum
+  // approaches as the mesh is refined.
+  const double W = 2.0, H = 1.0, E = 30e9, nu = 0.2;
+  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), G = E / (2 * (1 + nu));
+  const double exx = -kKappa * H / 2, gxy = -kKappa * W / 2;
+  const std::array<double, 3> mean = {(lambda + 2 * G) * exx, lambda * exx, G * gxy};
+  const double exact_mean = block_stress_measure(StressMeasure::MaxCompressive, mean, lambda * exx);
+  const std::array<double, 3> corner = {-(lambda + 2 * G) * kKappa * H, -lambda * kKappa * H, -G * kKappa * W};
+  const double exact_peak = block_stress_measure(StressMeasure::MaxCompressive, corner, -lambda * kKappa * H);
+  double previous_max = 0.0;
+  for (int n : {1, 2, 4, 8, 16}) {
+    const Mesh m = rectangle_mesh(W, H, 2 * n, n);
+    std::vector<double> szz;
+    const auto s = cst_stress(m, E, nu, bilinear_field, &szz);
+    const LargestStress block = largest_stress(m, s, szz, StressMeasure::MaxCompressive, StressAverage::Block);
+    const LargestStress tri = largest_stress(m, s, szz, StressMeasure::MaxCompressive, StressAverage::Triangle);
+    EXPECT_NEAR(block.value, exact_mean, 1e-12 * exact_mean) << n;  // round-off of the area sums
+    EXPECT_EQ(block.index, 0);
+    EXPECT_NEAR(block.at.x(), W / 2, 1e-12);                         // block centroid, round-off
+    EXPECT_NEAR(block.at.y(), H / 2, 1e-12);
+    EXPECT_GT(tri.value, previous_max) << n;                          // mesh-dependent, grows ...
+    EXPECT_LT(tri.value, exact_peak) << n;                            // ... towards the corner value
+    previous_max = tri.value;
+  }
+  EXPECT_GT(previous_max, 1.5 * exact_mean);  // the regularised measure is far from the peak
+  // Two blocks: the maximum is taken over the blocks' means (block 1 holds the larger stress).
+  Mesh two = rectangle_mesh(W, H, 2, 1);
+  two.blocks.resize(2);
+  two.triangle_block = {0, 0, 1, 1};
+  const std::vector<std::array<double, 3>> s2 = {{-1e6, 0, 0}, {-3e6, 0, 0}, {-4e6, 0, 0}, {-4e6, 0, 0}};
+  const LargestStress b2 = largest_stress(two, s2, {}, StressMeasure::MaxCompressive, StressAverage::Block);
+  EXPECT_EQ(b2.index, 1);
+  EXPECT_DOUBLE_EQ(b2.value, 4e6);
+  const std::vector<std::array<double, 3>> s1 = {{-1e6, 0, 0}, {-3e6, 0, 0}, {-0.5e6, 0, 0}, {-0.5e6, 0, 0}};
+  EXPECT_DOUBLE_EQ(largest_stress(two, s1, {}, StressMeasure::MaxCompressive, StressAverage::Block).value,
+                   2e6);  // equal areas: (1 + 3) / 2 MPa
+}
+
+}  // namespace
+}  // namespace femdem::vault
