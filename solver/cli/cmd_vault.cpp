@@ -53,7 +53,7 @@ nlohmann::json outcome_json(const vault::ConditionOutcome& o) {
           {"type", o.condition.type}, {"fulfil_required", o.condition.fulfil},
           {"fulfil_observed", f ? nlohmann::json(nullptr) : nlohmann::json(o.observed_fulfil)}, {"met", verdict(o.met)},
           {"kinetic_energy", finite_or_null(o.kinetic_energy)},
-          {"max_kinetic_energy", finite_or_null(o.max_kinetic_energy)}, {"sigma_mx", finite_or_null(o.sigma_mx)},
+          {"max_kinetic_energy", finite_or_null(o.max_kinetic_energy)}, {"hold_growth", finite_or_null(o.hold_growth)}, {"sigma_mx", finite_or_null(o.sigma_mx)},
           {"sigma_mx_at", {o.sigma_mx_at.x(), o.sigma_mx_at.y()}}, {"stable", verdict(o.stable)},
           {"cracked", verdict(o.cracked)}, {"out", finite_or_null(o.out)}, {"early_exit", o.early_exit},
           {"diverged", o.diverged}, {"evaluation_failed", f}, {"end_time", o.end_time}, {"steps", o.steps},

@@ -33,6 +33,12 @@ builders::OptionTable vault_cli_option_table(VaultCliOptions& o, VaultSubcommand
                "sigma_mx: maximum over the samples of the run, or the final state only", ours);
   t.add_positive("stable-energy", s.stable_energy, "J", "E_c below this: stable [J per metre]",
                  "paper Sec. 4.1 (10 J; A09)");
+  t.add_choice("stability-rule", s.stability_rule,
+               {{"final_energy", StabilityRule::FinalEnergy}, {"growing_energy", StabilityRule::GrowingEnergy}},
+               "stability verdict: E_c >= stable-energy at the end, or that and a kinetic-energy envelope still "
+               "growing over the hold (or the collapse exit; vault_conditions.h)", ours + "; issue 7 point 3");
+  t.add_positive("growth-factor", s.growth_factor, "R",
+                 "growing_energy: envelope ratio (hold's second half / first half) that counts as growing", ours);
   t.add_positive("sigma-u", s.sigma_u, "PA", "compressive strength sigma_u [Pa]", "paper Table 4");
   t.add_positive("collapse-energy", s.collapse_energy, "J",
                  "early exit of a stability run once E_c reaches this [J] (0: never; else >= stable-energy)", ours, true);
@@ -122,7 +128,8 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
 nlohmann::json settings_json(const VaultRunSettings& s) {
   return {{"duration", s.duration}, {"load_ramp_time", s.load_ramp_time}, {"mass_damping", s.mass_damping},
           {"time_step", s.time_step}, {"safety_factor", s.safety_factor}, {"sample_interval", s.sample_interval},
-          {"stress_measure", to_string(s.stress_measure)}, {"stress_average", to_string(s.stress_average)}, {"stress_max_over_run", s.stress_max_over_run},
+          {"stress_measure", to_string(s.stress_measure)}, {"stress_average", to_string(s.stress_average)},
+          {"stability_rule", to_string(s.stability_rule)}, {"growth_factor", s.growth_factor}, {"stress_max_over_run", s.stress_max_over_run},
           {"stable_energy", s.stable_energy}, {"sigma_u", s.sigma_u}, {"collapse_energy", s.collapse_energy},
           {"early_exit_on_crack", s.early_exit_on_crack}, {"out_scale", s.out_scale},
           {"out_rule", s.out_rule == OutRule::Adopted ? "adopted" : "literal"},

@@ -69,6 +69,10 @@ VaultRunSettings default_run_settings() {
   return s;
 }
 
+const char* to_string(StabilityRule r) {
+  return r == StabilityRule::FinalEnergy ? "final_energy" : "growing_energy";
+}
+
 const char* to_string(StressAverage a) {
   switch (a) {
     case StressAverage::Triangle: return "triangle";
@@ -225,8 +229,13 @@ ConditionOutcome evaluate_condition(const VaultCondition& condition, const Vault
     }
     crack_seen = crack_seen || out.sigma_mx >= settings.sigma_u;
   };
+  // Envelope of E_c over the two halves of the hold (StabilityRule::GrowingEnergy).
+  const double hold_middle = 0.5 * (settings.load_ramp_time + settings.duration);
+  double first_half_max = -1.0, second_half_max = -1.0;
   obs.on_energy = [&](const EnergyRecord& e) {
     out.max_kinetic_energy = std::max(out.max_kinetic_energy, e.kinetic);
+    if (e.time >= settings.load_ramp_time && e.time < hold_middle) first_half_max = std::max(first_half_max, e.kinetic);
+    if (e.time >= hold_middle) second_half_max = std::max(second_half_max, e.kinetic);
     if (condition.type == 0 && settings.collapse_energy > 0 && e.kinetic >= settings.collapse_energy) return false;
     if (condition.type == 1 && settings.early_exit_on_crack && settings.stress_max_over_run && crack_seen) return false;
     return true;
@@ -264,11 +273,28 @@ ConditionOutcome evaluate_condition(const VaultCondition& condition, const Vault
     out.sigma_mx = final_stress.value;
     out.sigma_mx_at = final_stress.at;
   }
+  second_half_max = std::max(second_half_max, d.time >= hold_middle ? out.kinetic_energy : -1.0);
+  if (first_half_max > 0.0 && second_half_max >= 0.0) out.hold_growth = second_half_max / first_half_max;
   out.stable = out.kinetic_energy < settings.stable_energy;
+  if (settings.stability_rule == StabilityRule::GrowingEnergy && !out.stable && !(out.early_exit && condition.type == 0))
+    out.stable = !(out.hold_growth >= settings.growth_factor);  // NaN (no hold yet): stable
   out.cracked = out.sigma_mx >= settings.sigma_u;
   out.observed_fulfil = condition.type == 0 ? (out.stable ? 0 : 1) : (out.cracked ? 1 : 0);
   out.met = out.observed_fulfil == condition.fulfil;
   out.out = condition_out(condition, out.kinetic_energy, out.sigma_mx, settings);
+  if (settings.stability_rule == StabilityRule::GrowingEnergy && condition.type == 0) {
+    // Step 6 on the GrowingEnergy verdict: a run above stable_energy whose envelope does not grow
+    // is stable; if it must be unstable, its shortfall counts as an energy deficit scaled by the
+    // missing growth, E_eff = stable_energy min(1, growth / growth_factor) (> 0 when unmet).
+    const bool unstable = !out.stable;
+    const double growth = std::isfinite(out.hold_growth) ? out.hold_growth : 0.0;
+    const double e_eff = out.kinetic_energy < settings.stable_energy
+                             ? out.kinetic_energy
+                             : settings.stable_energy * std::min(1.0, growth / settings.growth_factor);
+    if (settings.out_rule == OutRule::Literal) out.out = unstable ? out.kinetic_energy * settings.out_scale : 0.0;
+    else if (out.met) out.out = 0.0;
+    else out.out = (condition.fulfil == 0 ? out.kinetic_energy : settings.stable_energy - e_eff) * settings.out_scale;
+  }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -31,6 +31,7 @@
 //   f_v = ln(sum_i out_i + 1e-16) (Eq. 4, natural log: errata E11); all conditions met -> ln 1e-16.
 #pragma once
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -97,6 +98,20 @@ const char* to_string(StressAverage a);
 
 enum class OutRule { Adopted, Literal };  // errata E15
 
+// How a stability row's verdict is read from the kinetic energy (issue 7, point 3).
+//   FinalEnergy: unstable iff E_c >= stable_energy at the end of the run (or at the collapse
+//     exit): the paper's "kinetic energy below 10 J" read at one instant (default).
+//   GrowingEnergy: unstable iff the run stopped at the collapse exit (E_c >= collapse_energy), or
+//     E_c >= stable_energy at the end AND the kinetic-energy envelope is still growing: the
+//     largest sample of the second half of the hold is at least `growth_factor` times the
+//     largest of its first half. A mechanism under constant load accelerates: E_c = 1/2 M (a t)^2
+//     from its onset, so a mechanism that starts at the end of the ramp multiplies the envelope
+//     by (1 / 0.5)^2 = 4 between the halves, one that started half a hold earlier by
+//     (1.5 / 1)^2 = 2.25; an undamped elastic vibration keeps its envelope (ratio ~1 up to the
+//     sampling phase). growth_factor = 2 separates the two.
+enum class StabilityRule { FinalEnergy, GrowingEnergy };
+const char* to_string(StabilityRule r);
+
 // Everything of a condition run that the paper does not give (errata A07, A09, A11, E15).
 struct VaultRunSettings {
   builders::VaultOptions vault;          // geometry, mesh, stone, Eq. 3 data (interface params and
@@ -118,6 +133,8 @@ struct VaultRunSettings {
   bool early_exit_on_crack = true;       // early exit of a crushing run once sigma_mx >= sigma_u
   double out_scale = 1e-11;              // Section 4.1: out = E_c 1e-11, stress difference likewise
   OutRule out_rule = OutRule::Adopted;
+  StabilityRule stability_rule = StabilityRule::FinalEnergy;
+  double growth_factor = 2.0;            // GrowingEnergy: envelope ratio of the hold's halves
   // When set, the joint tensile strength f_t [Pa]; unset: f_t = c (the builder's default).
   std::optional<double> ft;
 };
@@ -132,6 +149,8 @@ struct ConditionOutcome {
   VaultCondition condition;
   double kinetic_energy = 0.0;      // E_c at the end of the run (or at the early exit) [J]
   double max_kinetic_energy = 0.0;  // over the samples [J]
+  double hold_growth = NAN;         // max E_c in the hold's second half / max in its first half
+                                    //   (NaN when the run stopped before the hold's middle)
   double sigma_mx = 0.0;            // [Pa], per settings.stress_measure / stress_max_over_run
   Vec2 sigma_mx_at = Vec2::Zero();  // centroid of the triangle (or block, StressAverage::Block)
                                     //   where sigma_mx occurs (reference) [m]

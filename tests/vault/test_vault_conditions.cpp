@@ -139,6 +139,42 @@ TEST(VaultConditionRun, DryJointsCollapseAtRowOneAndTheEarlyExitKeepsTheVerdict)
   EXPECT_LT(early.steps, full.steps);
 }
 
+TEST(VaultConditionRun, GrowingEnergyRuleSeparatesACollapseFromAVibrationAboveTenJoules) {
+  VaultRunSettings s = default_run_settings();
+  s.stability_rule = StabilityRule::GrowingEnergy;
+  s.collapse_energy = 0.0;  // no exit: the envelope of the whole hold is seen
+  // (1) Dry joints at row 1: the crown rises (zone I), E_c grows through the hold (measured
+  // 460 J, envelope ratio 2.59; a mechanism from the ramp's end to the hold's middle gives
+  // 2.25..4, see StabilityRule): unstable under both rules.
+  VaultParameters dry = table6_optimum();
+  dry.c = 0.0;
+  s.ft = 0.0;
+  const ConditionOutcome collapse = evaluate_condition(table5_conditions(Table5Reading::Adopted)[0], dry, s);
+  EXPECT_GE(collapse.hold_growth, s.growth_factor);
+  EXPECT_FALSE(collapse.stable);
+  EXPECT_DOUBLE_EQ(collapse.out, collapse.kinetic_energy * s.out_scale);  // required stable
+  // (2) p_n at Table 6's lower bound, row 6 (SF 1, h_e 12.06 m): the ramp leaves an elastic
+  // vibration above 10 J (measured 14.9 J) whose envelope does not grow (measured ratio 1.0006):
+  // unstable for FinalEnergy, stable for GrowingEnergy.
+  s.ft.reset();
+  VaultParameters soft = table6_optimum();
+  soft.pn = 11.93e9;
+  const VaultCondition row6_text = table5_conditions(Table5Reading::Text)[5];  // must be unstable
+  const ConditionOutcome vib = evaluate_condition(row6_text, soft, s);
+  EXPECT_GE(vib.kinetic_energy, s.stable_energy);
+  EXPECT_LT(vib.hold_growth, s.growth_factor);
+  EXPECT_TRUE(vib.stable);
+  EXPECT_FALSE(vib.met);
+  // Unmet, so out > 0: the deficit stable_energy (1 - growth / growth_factor) (vault_conditions.cpp).
+  EXPECT_NEAR(vib.out, s.stable_energy * (1.0 - vib.hold_growth / s.growth_factor) * s.out_scale,
+              1e-12 * s.stable_energy * s.out_scale);  // round-off
+  s.stability_rule = StabilityRule::FinalEnergy;
+  const ConditionOutcome vib_final = evaluate_condition(row6_text, soft, s);
+  EXPECT_FALSE(vib_final.stable);
+  EXPECT_TRUE(vib_final.met);
+  EXPECT_EQ(vib_final.kinetic_energy, vib.kinetic_energy);  // same run, only the reading differs
+}
+
 TEST(VaultConditionRun, ATimeStepAboveTheCriticalOneDivergesAndIsAFailedEvaluation) {
   // A real divergence: the fixed step 2e-4 s is 5.4 x the estimated critical step of the
   // default vault (3.7e-5 s, set by the joint penalties: docs/vault_study.md step 2), beyond
