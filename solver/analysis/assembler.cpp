@@ -104,7 +104,12 @@ struct Assembler::Impl {
     joint_active.assign(joints.size(), 1);
     // Every joint element starts active (bonded or dry): it carries the interaction between its
     // two edges; the contact detection skips those node/edge combinations until handover.
-    contacts.set_suppression([this](int node, int block, int edge) { return suppression(node, block, edge); });
+    // Nodes on faces of intact, undamaged bonded joints need no narrow-phase test at all
+    // (contact_node_schedule.h, rule (a)); dry joints slide freely, so they never qualify.
+    for (std::size_t j = 0; j < joints.size(); ++j)
+      if (!laws[joint_law[j]].bonded) suppression.set_undamaged(static_cast<int>(j), false);
+    contacts.set_suppression([this](int node, int block, int edge) { return suppression(node, block, edge); },
+                             [this](int node, int block, int edge) { return suppression.skippable(node, block, edge); });
   }
 
   const TriangleMaterial& material_of(int t) const { return tri_mat[mesh.blocks[mesh.triangle_block[t]].material]; }
@@ -184,6 +189,17 @@ struct Assembler::Impl {
   void commit() {
     committed = trial;
     contacts.commit();
+    // The first committed damage or plastic slip of a joint re-includes its nodes in the
+    // contact narrow phase (rule (a) of contact_node_schedule.h).
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      if (!suppression.undamaged(static_cast<int>(j))) continue;
+      for (int g = first_point[j]; g < first_point[j + 1]; ++g)
+        if (committed[g].damage > 0.0 || committed[g].plastic_slip != 0.0 || committed[g].accumulated_slip != 0.0 ||
+            committed[g].mode != FailureMode::Intact) {
+          suppression.set_undamaged(static_cast<int>(j), false);
+          break;
+        }
+    }
     // Hand broken or dry joints over to the contact detection once they slid or opened far.
     for (std::size_t j = 0; j < joints.size() && model.contact.enabled; ++j) {
       if (!joint_active[j]) continue;

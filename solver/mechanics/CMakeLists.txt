@@ -14,4 +14,5 @@ target_sources(femdem_solver PRIVATE
   contact_element.cpp
   contact_manager.cpp
   contact_narrow_phase.cpp
+  contact_node_schedule.cpp
   contact_suppression.cpp)

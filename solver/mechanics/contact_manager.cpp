@@ -55,6 +55,13 @@ std::vector<Vec2> ContactManager::positions(const Eigen::VectorXd& u) const {
   return x;
 }
 
+void ContactManager::set_suppression(ContactSuppression suppressed, ContactSuppression skippable) {
+  suppressed_ = std::move(suppressed);
+  skippable_ = std::move(skippable);
+  if (built_) build_node_schedule(boundary_, x_at_rebuild_, candidates_, 0.5 * margin_, options_.detection,
+                                  skippable_, schedule_);
+}
+
 void ContactManager::update_candidates(const Eigen::VectorXd& u) {
   if (!settings_.enabled) return;
   update_candidates_at(positions(u));
@@ -83,6 +90,8 @@ void ContactManager::update_candidates_at(const std::vector<Vec2>& x) {
     candidates_.push_back(p);
     candidate_law_.push_back(law);
   }
+  // Valid while every boundary node stays within margin / 2 of x (the criterion above).
+  build_node_schedule(boundary_, x, candidates_, 0.5 * margin_, options_.detection, skippable_, schedule_);
   x_at_rebuild_ = x;
   built_ = true;
   ++rebuilds_;
@@ -125,14 +134,13 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
   std::vector<NodeEdgeContact> found;
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
     found.clear();
-    detect_pair_contacts(boundary_, x, frames, candidates_[c], boxes, det, found);
+    // Contacts covered by intact joints are dropped there (the joint element carries them).
+    detect_scheduled_contacts(boundary_, x, frames, boxes, schedule_, static_cast<int>(c), det, suppressed_,
+                              skippable_, found);
     const InterfaceLaw& law = laws_[candidate_law_[c]];
     for (const NodeEdgeContact& nc : found) {
       const int slave_node = boundary_.nodes[nc.slave].node;
       const ContactBoundary::Edge& me = boundary_.edges[nc.master_edge];
-      if (suppressed_ &&
-          suppressed_(slave_node, nc.master_block, nc.master_edge - boundary_.block_edge_begin[nc.master_block]))
-        continue;
 
       // History: the committed anchor carried to the current edge when the contact was already
       // closed in the committed state; a contact that closes now is anchored where it touched.

@@ -4,7 +4,10 @@
 // One evaluation (add_internal_force) runs
 //   1. broad phase   candidate block pairs (grid or initial-neighbour map; rebuilt only when a
 //                    node has moved more than half the search margin since the last rebuild),
-//   2. narrow phase  two-pass node-to-segment detection (contact_narrow_phase.h),
+//   2. narrow phase  two-pass node-to-segment detection (contact_narrow_phase.h) over the
+//                    node schedule built at each rebuild (contact_node_schedule.h: nodes that
+//                    cannot reach the master before the next rebuild, and nodes certain to find
+//                    an edge covered by an intact joint, are not tested; same contacts found),
 //   3. suppression   contacts covered by an intact bonded joint are skipped (the joint element
 //                    carries them until it breaks),
 //   4. elements      node-to-segment force and tangent (contact_element.h) from the COMMITTED
@@ -33,6 +36,7 @@
 #include "mechanics/contact_broad_phase.h"
 #include "mechanics/contact_element.h"
 #include "mechanics/contact_narrow_phase.h"
+#include "mechanics/contact_node_schedule.h"
 #include "model/model.h"
 
 namespace femdem {
@@ -69,7 +73,7 @@ struct ContactEnergies {
 
 // True when the contact of `slave_node` against local boundary edge `master_local_edge` of
 // `master_block` is carried by an intact bonded joint and must be skipped.
-using ContactSuppression = std::function<bool(int slave_node, int master_block, int master_local_edge)>;
+using ContactSuppression = MasterEdgeFilter;
 
 class ContactManager {
  public:
@@ -86,7 +90,11 @@ class ContactManager {
   // the thickness Model::thickness (1 m in plane strain). The model must outlive the manager.
   static ContactManager for_model(const Model& model, const Mesh& mesh, ContactManagerOptions options = {});
 
-  void set_suppression(ContactSuppression suppressed) { suppressed_ = std::move(suppressed); }
+  // suppressed: contacts dropped (intact joints). skippable (optional, implies suppressed):
+  // combinations covered by intact AND undamaged joints, whose nodes the narrow phase need not
+  // test (contact_node_schedule.h, rule (a)); without it the node schedule is exact. The
+  // schedule is rebuilt with the predicates.
+  void set_suppression(ContactSuppression suppressed, ContactSuppression skippable = {});
 
   // Broad phase at displacement u (full dof vector, dof 2 * node + component): rebuilds the
   // candidate pairs when needed (first call, or a node moved by more than half the margin).
@@ -105,6 +113,7 @@ class ContactManager {
   ContactEnergies energies() const;
   const std::vector<BlockPair>& candidate_pairs() const { return candidates_; }
   int num_broad_phase_rebuilds() const { return rebuilds_; }
+  const NodeSchedule& node_schedule() const { return schedule_; }
   const ContactBoundary& boundary() const { return boundary_; }
 
   // Upper bound of the contact stiffness at every mesh node [N/m], for the stable time step:
@@ -145,6 +154,7 @@ class ContactManager {
   std::function<int(int, int)> law_of_pair_;
   ContactManagerOptions options_;
   ContactSuppression suppressed_;
+  ContactSuppression skippable_;
   int num_blocks_ = 0;
   double margin_ = 0.0;
 
@@ -152,6 +162,7 @@ class ContactManager {
   std::vector<BlockPair> candidates_;
   std::vector<int> candidate_law_;        // law index per candidate pair
   std::vector<Vec2> x_at_rebuild_;
+  NodeSchedule schedule_;                 // narrow-phase nodes per candidate pair (same rebuilds)
   bool built_ = false;
   int rebuilds_ = 0;
 

@@ -61,7 +61,7 @@ JointContactSuppression::JointContactSuppression(const Mesh& mesh, const std::ve
   entry_begin_.assign(mesh.num_nodes() + 1, 0);
   for (int n = 0; n < mesh.num_nodes(); ++n) {
     entry_begin_[n + 1] = entry_begin_[n] + static_cast<int>(edges_of_node[n].size());
-    for (int e : edges_of_node[n]) entries_.push_back({e, 0});
+    for (int e : edges_of_node[n]) entries_.push_back({e, 0, 0});
   }
   segment_entries_.resize(ns);
   for (std::size_t k = 0; k < ns; ++k)
@@ -70,21 +70,44 @@ JointContactSuppression::JointContactSuppression(const Mesh& mesh, const std::ve
         if (entries_[i].edge == edge) segment_entries_[k].push_back(i);
 
   intact_.assign(ns, 0);
+  undamaged_.assign(ns, 0);
   for (std::size_t k = 0; k < ns; ++k)
-    if (bonded.empty() || bonded[k]) set_intact(static_cast<int>(k), true);
+    if (bonded.empty() || bonded[k]) {
+      set_intact(static_cast<int>(k), true);
+      set_undamaged(static_cast<int>(k), true);
+    }
 }
 
 void JointContactSuppression::set_intact(int segment, bool intact) {
   if ((intact_[segment] != 0) == intact) return;
+  if (!intact) set_undamaged(segment, false);
   intact_[segment] = intact ? 1 : 0;
   for (int i : segment_entries_[segment]) entries_[i].intact_count += intact ? 1 : -1;
 }
 
-bool JointContactSuppression::operator()(int slave_node, int master_block, int master_local_edge) const {
+void JointContactSuppression::set_undamaged(int segment, bool undamaged) {
+  undamaged = undamaged && intact_[segment] != 0;
+  if ((undamaged_[segment] != 0) == undamaged) return;
+  undamaged_[segment] = undamaged ? 1 : 0;
+  for (int i : segment_entries_[segment]) entries_[i].undamaged_count += undamaged ? 1 : -1;
+}
+
+const JointContactSuppression::Entry* JointContactSuppression::find(int slave_node, int master_block,
+                                                                    int master_local_edge) const {
   const int edge = edge_begin_[master_block] + master_local_edge;
   for (int i = entry_begin_[slave_node]; i < entry_begin_[slave_node + 1]; ++i)
-    if (entries_[i].edge == edge) return entries_[i].intact_count > 0;
-  return false;
+    if (entries_[i].edge == edge) return &entries_[i];
+  return nullptr;
+}
+
+bool JointContactSuppression::operator()(int slave_node, int master_block, int master_local_edge) const {
+  const Entry* e = find(slave_node, master_block, master_local_edge);
+  return e != nullptr && e->intact_count > 0;
+}
+
+bool JointContactSuppression::skippable(int slave_node, int master_block, int master_local_edge) const {
+  const Entry* e = find(slave_node, master_block, master_local_edge);
+  return e != nullptr && e->undamaged_count > 0;
 }
 
 }  // namespace femdem

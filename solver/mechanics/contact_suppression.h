@@ -32,9 +32,17 @@ class JointContactSuppression {
 
   void set_intact(int segment, bool intact);
   bool intact(int segment) const { return intact_[segment] != 0; }
+  // Undamaged: intact, bonded, and no point damaged or slipped (the owner keeps this in step
+  // with the committed joint histories, and marks dry joints). Segments start undamaged when
+  // intact; a segment that is not intact is never undamaged.
+  void set_undamaged(int segment, bool undamaged);
+  bool undamaged(int segment) const { return undamaged_[segment] != 0; }
 
   // The ContactSuppression predicate.
   bool operator()(int slave_node, int master_block, int master_local_edge) const;
+  // Covered by an intact AND undamaged segment: the narrow phase may skip the node
+  // (ContactManager::set_suppression, contact_node_schedule.h rule (a)).
+  bool skippable(int slave_node, int master_block, int master_local_edge) const;
 
  private:
   // Covered (slave node, global master edge) combinations as a table per slave node: entries
@@ -43,12 +51,15 @@ class JointContactSuppression {
   struct Entry {
     int edge;
     int intact_count;
+    int undamaged_count;  // intact and undamaged segments covering it
   };
   std::vector<int> edge_begin_;                      // per block: first global boundary edge
   std::vector<int> entry_begin_;                     // per node: first entry
   std::vector<Entry> entries_;
   std::vector<std::vector<int>> segment_entries_;    // entries covered by each segment
   std::vector<char> intact_;
+  std::vector<char> undamaged_;  // per segment; only ever set while intact
+  const Entry* find(int slave_node, int master_block, int master_local_edge) const;
 };
 
 }  // namespace femdem
