@@ -158,7 +158,9 @@ def main() -> int:
             if c.get("evaluation_failed"):
                 raise SystemExit(f"{EXPERIMENT}: {name}: row {c['i']} diverged (evaluation failed)")
             m = margin(c, st)
-            fails.append(1 if m >= 0 else 0)
+            # The C++ verdict, not the margin's sign: under the growing-energy rule a run above
+            # 10 J whose envelope does not grow is stable (vault_conditions.h, StabilityRule).
+            fails.append(c["fulfil_observed"])
             values[f"vault.map.{name}.row{c['i']}.margin"] = m
             cells.append(f"{m:+.3g}{'' if c['met'] else ' x'}")
         for r, req in READINGS.items():
@@ -177,7 +179,7 @@ def main() -> int:
     for r, n in all_met.items():
         values[f"vault.map.points_all_met.{r}"] = n
     print("\nmargins: E_c - 10 J [J] (rows 1, 4-6), sigma_mx - sigma_u [MPa] (rows 2-3); x: not met in the "
-          "adopted reading")
+          "adopted reading (the evaluator's verdict: with the growing-energy rule a positive E_c margin can be stable)")
     with open(os.path.join(work, "condition_map.json"), "w", encoding="utf-8") as f:
         json.dump({n: dict(results[n], options=points[n][0], what=points[n][1]) for n in points}, f, indent=1)
     write_results(args.results, EXPERIMENT, args.mode, values,
