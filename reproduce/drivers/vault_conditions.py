@@ -5,7 +5,7 @@ depends on what the paper leaves open (Section 4.1, Figure 10, Eq. 4).
 Experiment `vault_conditions` of reproduce/manifest.json. Runs `femdem vault conditions`
 (solver/vault/vault_conditions.h, docs/vault_study.md) once with the study's defaults and then
 once per variant of one setting at a time: run length, load ramp, damping, stress measure (and
-when sigma_mx is taken), mesh, and the unit readings of Table 6 (errata E03 penalties in MN/m,
+when sigma_mx is taken, per triangle or block-averaged), mesh, and the unit readings of Table 6 (errata E03 penalties in MN/m,
 E06 cohesion in kPa). The six runs of a variant serve every reading of Table 5 (errata E01, E02:
 only the required flags differ), so each variant reports its f_v under the three readings.
 
@@ -51,6 +51,7 @@ VARIANTS_QUICK = {
     "damping_20": (["--mass-damping", "20"], "mass damping 20 1/s"),
     "von_mises": (["--stress-measure", "von_mises"], "sigma_mx = von Mises"),
     "c_kpa": (["--c", "11570"], "E06 other reading: c = 11.57 kPa"),
+    "stress_block": (["--stress-average", "block"], "sigma_mx of the block-averaged stress (regularised)"),
 }
 VARIANTS_FULL = dict(VARIANTS_QUICK, **{
     "duration_1.0": (["--duration", "1.0"], "run length 1 s (hold 0.9 s)"),
@@ -63,6 +64,8 @@ VARIANTS_FULL = dict(VARIANTS_QUICK, **{
     "mesh_1.0": (["--mesh", "max-size", "--mesh-size", "1.0"], "triangles <= 1 m"),
     "mesh_0.5": (["--mesh", "max-size", "--mesh-size", "0.5"], "triangles <= 0.5 m"),
     "mesh_0.3": (["--mesh", "max-size", "--mesh-size", "0.3"], "triangles <= 0.3 m (builder default)"),
+    "mesh_0.3_block": (["--mesh", "max-size", "--mesh-size", "0.3", "--stress-average", "block"],
+                       "triangles <= 0.3 m, block-averaged stress"),
     "penalties_mn": (["--penalty-units", "MN"], "E03 other reading: penalties in MN/m"),
     "c_kpa_penalties_mn": (["--c", "11570", "--penalty-units", "MN"], "E03 and E06 other readings"),
     "ft_0": (["--ft-rule", "0"], "joint tensile strength 0 (f_t = c by default)"),
