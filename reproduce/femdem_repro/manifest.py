@@ -109,6 +109,15 @@ def validate_manifest(m: Manifest, root: str, refs: ReferenceSet, errata_ids=Non
     return p
 
 
+def _status_problems(e: dict, where: str, what: str) -> list[str]:
+    """A known status, and a reason when not yet reproduced (experiments and entries alike)."""
+    if e.get("status") not in STATUSES:
+        return [f"{where}: status must be one of {STATUSES}"]
+    if e["status"] == NOT_YET and not e.get("reason"):
+        return [f"{where}: a not-yet-reproduced {what} needs a 'reason'"]
+    return []
+
+
 def _validate_experiment(eid, e, root, refs) -> list[str]:
     p: list[str] = []
     where = f"manifest: experiments.{eid}"
@@ -119,10 +128,7 @@ def _validate_experiment(eid, e, root, refs) -> list[str]:
     if not e.get("title"):
         p.append(f"{where}: 'title' missing")
     status = e.get("status")
-    if status not in STATUSES:
-        p.append(f"{where}: status must be one of {STATUSES}")
-    if status == NOT_YET and not e.get("reason"):
-        p.append(f"{where}: a not-yet-reproduced experiment needs a 'reason'")
+    p += _status_problems(e, where, "experiment")
     if status == IMPLEMENTED:
         drv = e.get("driver")
         cmd = drv.get("command") if isinstance(drv, dict) else None
@@ -171,10 +177,7 @@ def _validate_entry(e, where, exps, root, refs, errata_ids) -> list[str]:
     if exp is None:
         p.append(f"{where}: experiment '{e.get('experiment')}' is not defined")
     status = e.get("status")
-    if status not in STATUSES:
-        p.append(f"{where}: status must be one of {STATUSES}")
-    if status == NOT_YET and not e.get("reason"):
-        p.append(f"{where}: a not-yet-reproduced entry needs a 'reason'")
+    p += _status_problems(e, where, "entry")
     if status == IMPLEMENTED and exp is not None and exp.get("status") != IMPLEMENTED:
         p.append(f"{where}: implemented, but its experiment is not")
     outputs = e.get("outputs", [])

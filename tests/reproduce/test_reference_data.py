@@ -146,28 +146,31 @@ class ReferenceDataTest(unittest.TestCase):
             p = self._problems_of(row)
             self.assertTrue(any(message in x for x in p), f"{row!r}: {p}")
 
-    def test_missing_source_is_caught(self):
-        with tempfile.NamedTemporaryFile("w", suffix=".csv", delete=False) as f:
-            f.write("# femdem-reference-data: 1\n# title: t\nname,location,description,"
-                    "printed,value,unit_printed,unit,role,check,tolerance,reason,errata\n"
-                    "t9.a,l,d,1,1,m,m,input,abs,0,a reason long enough to be one,\n")
+    @staticmethod
+    def problems_reading(text: str, suffix: str, reader) -> list[str]:
+        """What reader(path, problems) finds in a temporary file holding text."""
+        with tempfile.NamedTemporaryFile("w", suffix=suffix, delete=False) as f:
+            f.write(text)
+        problems: list[str] = []
         try:
-            problems = []
-            read_reference_file(f.name, problems)
+            reader(f.name, problems)
         finally:
             os.unlink(f.name)
+        return problems
+
+    def test_missing_source_is_caught(self):
+        problems = self.problems_reading(
+            "# femdem-reference-data: 1\n# title: t\nname,location,description,"
+            "printed,value,unit_printed,unit,role,check,tolerance,reason,errata\n"
+            "t9.a,l,d,1,1,m,m,input,abs,0,a reason long enough to be one,\n",
+            ".csv", read_reference_file)
         for key in ("source", "citation", "units"):
             self.assertTrue(any(f"header '{key}' missing" in x for x in problems), key)
 
     def test_errata_record_without_adopted_reading_is_caught(self):
-        with tempfile.NamedTemporaryFile("w", suffix=".md", delete=False) as f:
-            f.write("### E01 — something\n- **Where:** here\n- **Why:** because\n"
-                    "- **Status:** planned (x)\n")
-        try:
-            problems = []
-            read_errata(f.name, problems)
-        finally:
-            os.unlink(f.name)
+        problems = self.problems_reading(
+            "### E01 — something\n- **Where:** here\n- **Why:** because\n"
+            "- **Status:** planned (x)\n", ".md", read_errata)
         self.assertTrue(any("E01 lacks field 'Adopted reading'" in x for x in problems))
 
     def test_errata_ids_are_sequential(self):
