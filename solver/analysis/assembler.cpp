@@ -109,7 +109,8 @@ struct Assembler::Impl {
     for (std::size_t j = 0; j < joints.size(); ++j)
       if (!laws[joint_law[j]].bonded) suppression.set_undamaged(static_cast<int>(j), false);
     contacts.set_suppression([this](int node, int block, int edge) { return suppression(node, block, edge); },
-                             [this](int node, int block, int edge) { return suppression.skippable(node, block, edge); });
+                             [this](int node, int block, int edge) { return suppression.skippable(node, block, edge); },
+                             [this]() { return suppression.generation(); });
   }
 
   const TriangleMaterial& material_of(int t) const { return tri_mat[mesh.blocks[mesh.triangle_block[t]].material]; }

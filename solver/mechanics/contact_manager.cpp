@@ -55,9 +55,12 @@ std::vector<Vec2> ContactManager::positions(const Eigen::VectorXd& u) const {
   return x;
 }
 
-void ContactManager::set_suppression(ContactSuppression suppressed, ContactSuppression skippable) {
+void ContactManager::set_suppression(ContactSuppression suppressed, ContactSuppression skippable,
+                                     std::function<std::uint64_t()> generation) {
   suppressed_ = std::move(suppressed);
   skippable_ = std::move(skippable);
+  generation_ = std::move(generation);
+  if (generation_) validated_generation_ = generation_();
   if (built_) build_node_schedule(boundary_, x_at_rebuild_, candidates_, 0.5 * margin_, options_.detection,
                                   skippable_, schedule_);
 }
@@ -92,6 +95,7 @@ void ContactManager::update_candidates_at(const std::vector<Vec2>& x) {
   }
   // Valid while every boundary node stays within margin / 2 of x (the criterion above).
   build_node_schedule(boundary_, x, candidates_, 0.5 * margin_, options_.detection, skippable_, schedule_);
+  if (generation_) validated_generation_ = generation_();
   x_at_rebuild_ = x;
   built_ = true;
   ++rebuilds_;
@@ -130,13 +134,17 @@ void ContactManager::add_internal_force(const Eigen::VectorXd& u, Eigen::VectorX
   const ContactDetectionOptions& det = options_.detection;
   const std::vector<Aabb> boxes = narrow_phase_boxes(boundary_, x, det);
   const std::vector<EdgeFrame> frames = boundary_edge_frames(boundary_, x);
+  // A joint damaged or handed over since the last validation ends its nodes' certificates.
+  if (!generation_ || generation_() != validated_generation_) {
+    validate_certificates(boundary_, skippable_, schedule_);
+    if (generation_) validated_generation_ = generation_();
+  }
 
   std::vector<NodeEdgeContact> found;
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
     found.clear();
     // Contacts covered by intact joints are dropped there (the joint element carries them).
-    detect_scheduled_contacts(boundary_, x, frames, boxes, schedule_, static_cast<int>(c), det, suppressed_,
-                              skippable_, found);
+    detect_scheduled_contacts(boundary_, x, frames, boxes, schedule_, static_cast<int>(c), det, suppressed_, found);
     const InterfaceLaw& law = laws_[candidate_law_[c]];
     for (const NodeEdgeContact& nc : found) {
       const int slave_node = boundary_.nodes[nc.slave].node;

@@ -93,8 +93,11 @@ class ContactManager {
   // suppressed: contacts dropped (intact joints). skippable (optional, implies suppressed):
   // combinations covered by intact AND undamaged joints, whose nodes the narrow phase need not
   // test (contact_node_schedule.h, rule (a)); without it the node schedule is exact. The
-  // schedule is rebuilt with the predicates.
-  void set_suppression(ContactSuppression suppressed, ContactSuppression skippable = {});
+  // schedule is rebuilt with the predicates. generation (optional): a counter that changes
+  // whenever the predicates' values may have changed; the certificates are then re-validated
+  // only when it changes, otherwise at every evaluation.
+  void set_suppression(ContactSuppression suppressed, ContactSuppression skippable = {},
+                       std::function<std::uint64_t()> generation = {});
 
   // Broad phase at displacement u (full dof vector, dof 2 * node + component): rebuilds the
   // candidate pairs when needed (first call, or a node moved by more than half the margin).
@@ -155,6 +158,8 @@ class ContactManager {
   ContactManagerOptions options_;
   ContactSuppression suppressed_;
   ContactSuppression skippable_;
+  std::function<std::uint64_t()> generation_;
+  std::uint64_t validated_generation_ = 0;
   int num_blocks_ = 0;
   double margin_ = 0.0;
 

@@ -173,23 +173,32 @@ void build_node_schedule(const ContactBoundary& cb, const std::vector<Vec2>& x, 
     }
     schedule.pair_begin.push_back(static_cast<int>(schedule.nodes.size()));
   }
+  validate_certificates(cb, skippable, schedule);
+}
+
+void validate_certificates(const ContactBoundary& cb, const MasterEdgeFilter& skippable, NodeSchedule& schedule) {
+  schedule.certificate_holds.assign(schedule.nodes.size(), 0);
+  if (!skippable) return;
+  for (std::size_t k = 0; k < schedule.nodes.size(); ++k) {
+    const ScheduledNode& sn = schedule.nodes[k];
+    if (sn.cert_end == sn.cert_begin) continue;
+    const int node = cb.nodes[sn.slave].node, edge_begin = cb.block_edge_begin[sn.master_block];
+    bool holds = true;
+    for (int i = sn.cert_begin; i < sn.cert_end && holds; ++i)
+      holds = skippable(node, sn.master_block, schedule.certified_edges[i] - edge_begin);
+    schedule.certificate_holds[k] = holds ? 1 : 0;
+  }
 }
 
 void detect_scheduled_contacts(const ContactBoundary& cb, const std::vector<Vec2>& x,
                                const std::vector<EdgeFrame>& frames, const std::vector<Aabb>& boxes,
                                const NodeSchedule& schedule, int pair_index, const ContactDetectionOptions& options,
-                               const MasterEdgeFilter& covered, const MasterEdgeFilter& skippable,
-                               std::vector<NodeEdgeContact>& out) {
+                               const MasterEdgeFilter& covered, std::vector<NodeEdgeContact>& out) {
   for (int k = schedule.pair_begin[pair_index]; k < schedule.pair_begin[pair_index + 1]; ++k) {
     const ScheduledNode& sn = schedule.nodes[k];
     const int node = cb.nodes[sn.slave].node;
     const int edge_begin = cb.block_edge_begin[sn.master_block];
-    if (sn.cert_end > sn.cert_begin && skippable) {
-      bool holds = true;
-      for (int i = sn.cert_begin; i < sn.cert_end && holds; ++i)
-        holds = skippable(node, sn.master_block, schedule.certified_edges[i] - edge_begin);
-      if (holds) continue;  // rule (a): the joints carry this node's interaction with the master
-    }
+    if (schedule.certificate_holds[k]) continue;  // rule (a): the joints carry this interaction
     NodeEdgeContact c;
     if (!detect_node_contact(cb, x, frames, sn.slave, sn.master_block, boxes[sn.master_block], options, &c)) continue;
     if (covered && covered(node, sn.master_block, c.master_edge - edge_begin)) continue;

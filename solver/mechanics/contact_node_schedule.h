@@ -74,6 +74,7 @@ struct NodeSchedule {
   std::vector<int> pair_begin;             // per candidate pair: first entry; size pairs + 1
   std::vector<ScheduledNode> nodes;        // pass 1 then pass 2 of each pair, node order kept
   std::vector<int> certified_edges;        // global edge ids of the certificates
+  std::vector<char> certificate_holds;     // per entry: certificate valid now (validate_certificates)
   int num_dropped = 0;                     // nodes dropped by verdicts 1 and 2 (statistics)
   int num_certified = 0;                   // nodes with a certificate (verdict 3)
 };
@@ -85,14 +86,17 @@ void build_node_schedule(const ContactBoundary& boundary, const std::vector<Vec2
                          const std::vector<BlockPair>& pairs, double motion, const ContactDetectionOptions& options,
                          const MasterEdgeFilter& skippable, NodeSchedule& schedule);
 
+// Sets certificate_holds: every edge of the entry's certificate still skippable. Call after
+// build_node_schedule and whenever the joint states may have changed.
+void validate_certificates(const ContactBoundary& boundary, const MasterEdgeFilter& skippable, NodeSchedule& schedule);
+
 // The contacts of candidate pair `pair_index` at the current positions x, as
 // detect_pair_contacts followed by dropping the covered ones would give them, in the same
-// order: scheduled nodes whose certificate still holds (every edge of it still skippable) are
+// order: scheduled nodes whose certificate holds (certificate_holds, as last validated) are
 // skipped; the others get the full test, and a covered result is dropped.
 void detect_scheduled_contacts(const ContactBoundary& boundary, const std::vector<Vec2>& x,
                                const std::vector<EdgeFrame>& frames, const std::vector<Aabb>& boxes,
                                const NodeSchedule& schedule, int pair_index, const ContactDetectionOptions& options,
-                               const MasterEdgeFilter& covered, const MasterEdgeFilter& skippable,
-                               std::vector<NodeEdgeContact>& out);
+                               const MasterEdgeFilter& covered, std::vector<NodeEdgeContact>& out);
 
 }  // namespace femdem

@@ -82,6 +82,7 @@ void JointContactSuppression::set_intact(int segment, bool intact) {
   if ((intact_[segment] != 0) == intact) return;
   if (!intact) set_undamaged(segment, false);
   intact_[segment] = intact ? 1 : 0;
+  ++generation_;
   for (int i : segment_entries_[segment]) entries_[i].intact_count += intact ? 1 : -1;
 }
 
@@ -89,6 +90,7 @@ void JointContactSuppression::set_undamaged(int segment, bool undamaged) {
   undamaged = undamaged && intact_[segment] != 0;
   if ((undamaged_[segment] != 0) == undamaged) return;
   undamaged_[segment] = undamaged ? 1 : 0;
+  ++generation_;
   for (int i : segment_entries_[segment]) entries_[i].undamaged_count += undamaged ? 1 : -1;
 }
 

@@ -18,6 +18,7 @@
 // the slave edge the joint already carries: a jump of the residual by p_n g w (about 20 kPa x
 // 0.23 m on the bridge) that made Newton cycle without converging at E = 64 GPa.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 namespace femdem {
@@ -37,6 +38,8 @@ class JointContactSuppression {
   // intact; a segment that is not intact is never undamaged.
   void set_undamaged(int segment, bool undamaged);
   bool undamaged(int segment) const { return undamaged_[segment] != 0; }
+  // Changes whenever a segment's intact or undamaged state changes.
+  std::uint64_t generation() const { return generation_; }
 
   // The ContactSuppression predicate.
   bool operator()(int slave_node, int master_block, int master_local_edge) const;
@@ -59,6 +62,7 @@ class JointContactSuppression {
   std::vector<std::vector<int>> segment_entries_;    // entries covered by each segment
   std::vector<char> intact_;
   std::vector<char> undamaged_;  // per segment; only ever set while intact
+  std::uint64_t generation_ = 0;
   const Entry* find(int slave_node, int master_block, int master_local_edge) const;
 };
 

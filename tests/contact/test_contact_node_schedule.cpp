@@ -38,13 +38,14 @@ std::vector<NodeEdgeContact> full_detection(const ContactBoundary& cb, const std
 }
 
 std::vector<NodeEdgeContact> scheduled_detection(const ContactBoundary& cb, const std::vector<Vec2>& x,
-                                                 const NodeSchedule& schedule, const ContactDetectionOptions& opt,
+                                                 NodeSchedule& schedule, const ContactDetectionOptions& opt,
                                                  const MasterEdgeFilter& covered, const MasterEdgeFilter& skippable) {
+  validate_certificates(cb, skippable, schedule);  // the joint states may have changed
   const std::vector<Aabb> boxes = narrow_phase_boxes(cb, x, opt);
   const std::vector<EdgeFrame> frames = boundary_edge_frames(cb, x);
   std::vector<NodeEdgeContact> out;
   for (int c = 0; c + 1 < static_cast<int>(schedule.pair_begin.size()); ++c)
-    detect_scheduled_contacts(cb, x, frames, boxes, schedule, c, opt, covered, skippable, out);
+    detect_scheduled_contacts(cb, x, frames, boxes, schedule, c, opt, covered, out);
   return out;
 }
 
@@ -296,6 +297,39 @@ TEST(ContactNodeSchedule, AFastMovingBlockIsStillDetected) {
   fresh.add_internal_force(u, g, nullptr);
   ASSERT_EQ(cm.contacts().size(), fresh.contacts().size());
   EXPECT_FALSE(cm.contacts().empty());
+  EXPECT_EQ(f, g);
+}
+
+}  // namespace
+}  // namespace femdem
+
+namespace femdem {
+namespace {
+
+// The manager re-validates the certificates only when the joints' generation counter moves:
+// a joint handed over between two evaluations (no rebuild) must still re-include its nodes.
+TEST(ContactNodeSchedule, TheManagerRevalidatesCertificatesWhenTheJointsChange) {
+  const auto w = wall(0.0);
+  ContactManager cm = ContactManager::for_model(w->model, w->mesh);
+  auto joints = std::make_shared<JointContactSuppression>(w->mesh);
+  cm.set_suppression([joints](int s, int b, int e) { return (*joints)(s, b, e); },
+                     [joints](int s, int b, int e) { return joints->skippable(s, b, e); },
+                     [joints]() { return joints->generation(); });
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * w->mesh.num_nodes()), f = u;
+  for (int i = 0; i < w->mesh.num_nodes(); ++i)
+    u(2 * i + 1) = -1e-6 * std::round(w->model.blocks[w->mesh.node_block[i]].polygon[0].y() / 0.06);
+  cm.add_internal_force(u, f, nullptr);
+  EXPECT_TRUE(cm.contacts().empty());
+  EXPECT_GT(cm.node_schedule().num_certified, 0);
+  for (int k = 0; k < static_cast<int>(w->mesh.interfaces.size()); ++k) joints->set_intact(k, false);
+  cm.add_internal_force(u, f, nullptr);
+  EXPECT_EQ(cm.num_broad_phase_rebuilds(), 1);
+  // Every joint handed over: the same contacts and forces as a manager without joints.
+  ContactManager fresh = ContactManager::for_model(w->model, w->mesh);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(u.size());
+  fresh.add_internal_force(u, g, nullptr);
+  EXPECT_FALSE(cm.contacts().empty());
+  EXPECT_EQ(cm.contacts().size(), fresh.contacts().size());
   EXPECT_EQ(f, g);
 }
 
