@@ -205,15 +205,33 @@ StaticSolver::Residual StaticSolver::residual(double t, const Eigen::VectorXd& u
 bool StaticSolver::newton(double t, Eigen::VectorXd& u, int& iterations, double& rel_residual) {
   Residual r = residual(t, u, true);
   static const bool trace = std::getenv("FEMDEM_NEWTON_TRACE") != nullptr;
+  double smallest = INFINITY;
+  int smallest_at = 0;
+  char buf[200];
   for (int it = 0; it <= settings_.max_iterations; ++it) {
     rel_residual = r.reference > 0 ? r.norm / r.reference : (r.norm == 0 ? 0.0 : INFINITY);
     if (trace) std::fprintf(stderr, "newton t=%.6g it=%d |r|/ref=%.3e\n", t, it, rel_residual);
     if (!std::isfinite(rel_residual)) {
       if (trace) std::fprintf(stderr, "newton: non-finite residual\n");
+      std::snprintf(buf, sizeof buf, "non-finite residual at Newton iteration %d (a degenerate element or contact)", it);
+      newton_failure_ = buf;
       return false;
     }
     if (rel_residual <= settings_.tolerance || dofs_.num_equations() == 0) return true;
-    if (it == settings_.max_iterations) return false;
+    if (rel_residual < smallest) {
+      smallest = rel_residual;
+      smallest_at = it;
+    }
+    if (it == settings_.max_iterations) {
+      // A residual that came close and then rose again is the signature of Newton cycling
+      // between contact or friction states (stick/slip, open/closed), not of a missing solution.
+      std::snprintf(buf, sizeof buf,
+                    "relative residual %.3g after %d Newton iterations, the smallest %.3g at iteration %d%s", rel_residual,
+                    it, smallest, smallest_at,
+                    smallest < 0.1 * rel_residual ? " (not decreasing: Newton cycles between interface states)" : "");
+      newton_failure_ = buf;
+      return false;
+    }
     ++iterations;
 
     // K_red du = r with the tangent of the last evaluation (the accepted state).
@@ -221,11 +239,13 @@ bool StaticSolver::newton(double t, Eigen::VectorXd& u, int& iterations, double&
     ++stats_.factorizations;
     if (!linear_->factorize(tangent_->matrix(), tangent_->symmetric(kSymmetryTolerance), new_pattern)) {
       if (trace) std::fprintf(stderr, "newton: tangent factorization failed (singular: a mechanism?)\n");
+      newton_failure_ = "singular tangent (a mechanism: some motion meets no stiffness)";
       return false;  // singular tangent: a mechanism
     }
     linear_->solve(r.reduced, du_);
     if (!du_.allFinite()) {
       if (trace) std::fprintf(stderr, "newton: non-finite Newton step\n");
+      newton_failure_ = "non-finite Newton step (a singular tangent)";
       return false;
     }
 
@@ -281,6 +301,7 @@ StaticResult StaticSolver::solve(Eigen::VectorXd& u, const std::function<void(do
                       "%.3g after %d step cuts): the structure collapses or loses stability at this load",
                       t_next, t, rel, cuts_in_a_row);
         result.message = buf;
+        result.message += "; last attempt: " + newton_failure_;
         result.converged = false;
         return result;
       }

@@ -61,6 +61,9 @@ class StaticSolver {
   };
   Residual residual(double t, const Eigen::VectorXd& u, bool with_tangent);
   bool newton(double t, Eigen::VectorXd& u, int& iterations, double& rel_residual);
+  // Why the last newton() call failed, in words (non-finite residual, singular tangent, or the
+  // residual not reaching the tolerance, with the smallest value it reached and the iteration).
+  std::string newton_failure_;
 
   // Relative Frobenius asymmetry ||K - K^T|| / ||K|| below which the tangent counts as
   // symmetric (round-off of the Jet-computed element tangents is ~1e-16 relative).

@@ -7,6 +7,7 @@ femdem_add_gtest(NAME test_analysis_verification LABEL verification SOURCES
   test_friction_dynamics.cpp
   test_joint_contact_handover.cpp
   test_bridge_static_contact.cpp
-  test_static_touch_anchor.cpp)
+  test_static_touch_anchor.cpp
+  test_static_failure_message.cpp)
 femdem_add_gtest(NAME test_analysis_unit LABEL unit SOURCES
   test_forward_model_snapshot.cpp)
