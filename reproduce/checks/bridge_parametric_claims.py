@@ -15,7 +15,7 @@ is tested on d(P) = the largest top |uy| for each value of the parameter P:
  C2b verification, not a claim of the paper: scaling E and the three penalties together by k
     (0.5 and 2) scales d by 1/k (dimensional analysis: d = rho g L^2 / E F(nu, p L / E)),
     within 0.1 %: the only non-linearity at this load is contact detection, whose whole effect
-    on the displacements is measured as sec31.base.contact_effect_rel (7e-4); the Newton
+    on the displacements is measured as sec31.base.contact_effect_rel (2.6e-4); the Newton
     tolerance (1e-8) is far below.
  C3 "nu has a small overall influence": relative range of d(nu) over Table 3's interval
     nu in [0.075, 0.2] below 10 %, a variation small against the factor 2.8 that E gives over

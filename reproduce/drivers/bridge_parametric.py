@@ -30,12 +30,11 @@ sec31.P.monotone_decreasing (1 if it never increases with the value), sec31.E.in
 sec31.E_and_penalties.scaling_error.<i> (E and the three penalties scaled together by 0.5 and
 2: the deviation of d from 1/k, which dimensional analysis makes 0).
 
-Contact fallback: for some values (E = 64 GPa) the static Newton stalls at a relative residual
-of about 1e-3 from the first load increment, with and without line search, and converges in 4
-iterations once contact detection is off. The contacts concerned are pairs of neighbouring
-blocks (within the neighbour gap) not joined by a mortar interface; they change the 78
-displacements of the Table 2 case by sec31.base.contact_effect_rel (7e-4 relative). Such a
-case is rerun without contact detection and flagged: sec31.P.contact_off.<i> = 1, and
+Contact fallback (a safety net; no case of the study needs it since e457e51): until the contact
+suppression covered a joint's end node on a kink of its master, the static Newton cycled for
+E = 64 GPa with contact detection on. Contact detection changes the 78 displacements of the
+Table 2 case by sec31.base.contact_effect_rel (2.6e-4 relative). A case whose static solve
+fails with contact detection is rerun without it and flagged: sec31.P.contact_off.<i> = 1, and
 provenance.cases[...].failure_with_contact keeps femdem's message. See docs/bridge_parametric.md.
 The paper-claim checks on these results are in reproduce/checks/bridge_parametric_claims.py.
 """
