@@ -50,6 +50,20 @@ std::vector<EdgeFrame> boundary_edge_frames(const ContactBoundary& cb, const std
   return frames;
 }
 
+bool outside_from_closest_feature(const ContactBoundary& cb, const std::vector<EdgeFrame>& frames, const Vec2& p,
+                                  int nearest, double xi) {
+  const EdgeFrame& f = frames[nearest];
+  Vec2 pseudo_normal = f.n;
+  Vec2 feature = f.a;
+  if (xi <= 0.0) {
+    pseudo_normal += frames[cb.edges[nearest].prev].n;
+  } else if (xi >= 1.0) {
+    feature = f.a + f.d;
+    pseudo_normal += frames[cb.edges[nearest].next].n;
+  }
+  return (p - feature).dot(pseudo_normal) > 0.0;
+}
+
 bool detect_node_contact(const ContactBoundary& cb, const std::vector<Vec2>& x, const std::vector<EdgeFrame>& frames,
                          int slave, int master_block, const Aabb& master_box, const ContactDetectionOptions& options,
                          NodeEdgeContact* out) {
@@ -93,25 +107,12 @@ bool detect_node_contact(const ContactBoundary& cb, const std::vector<Vec2>& x, 
   }
   if (best < 0 || nearest < 0) return false;
 
-  // Outside test: the sign of the distance to the boundary from the closest feature, with the
-  // edge normal on an edge and the vertex pseudo-normal (sum of the two edge normals) at a
-  // vertex (exact for simple polygons; Baerentzen & Aanaes 2005, IEEE TVCG 11(3)). A node
-  // outside B farther than the activation distance (plus the corner tolerance, so that nodes
-  // flush with a side are still considered) has no contact, whatever its admissible edges say.
-  {
-    const EdgeFrame& f = frames[nearest];
-    Vec2 pseudo_normal = f.n;
-    Vec2 feature = f.a;
-    if (nearest_xi <= 0.0) {
-      pseudo_normal += frames[cb.edges[nearest].prev].n;
-    } else if (nearest_xi >= 1.0) {
-      feature = f.a + f.d;
-      pseudo_normal += frames[cb.edges[nearest].next].n;
-    }
-    const bool outside = (p - feature).dot(pseudo_normal) > 0.0;
-    const double tolerance = options.corner_tolerance * f.length;
-    if (outside && nearest_dist >= options.activation_distance + tolerance) return false;
-  }
+  // Outside test (outside_from_closest_feature): a node outside B farther than the activation
+  // distance (plus the corner tolerance, so that nodes flush with a side are still considered)
+  // has no contact, whatever its admissible edges say.
+  if (outside_from_closest_feature(cb, frames, p, nearest, nearest_xi) &&
+      nearest_dist >= options.activation_distance + options.corner_tolerance * frames[nearest].length)
+    return false;
 
   const double eps = options.corner_tolerance;
   int edge = best;

@@ -77,6 +77,14 @@ struct EdgeFrame {
 // computes them once and shares them between all node tests (each edge is visited by many).
 std::vector<EdgeFrame> boundary_edge_frames(const ContactBoundary& boundary, const std::vector<Vec2>& x);
 
+// Whether point p lies outside its master block, from the block's closest boundary feature:
+// edge `nearest` at parameter xi (xi <= 0: its start vertex, xi >= 1: its end vertex). The sign
+// of (p - feature) . n with the edge normal on an edge and the vertex pseudo-normal (sum of the
+// two edge normals) at a vertex; exact for simple polygons (Baerentzen & Aanaes 2005, IEEE TVCG
+// 11(3)). Shared by the narrow phase and the node schedule (contact_node_schedule.h).
+bool outside_from_closest_feature(const ContactBoundary& boundary, const std::vector<EdgeFrame>& frames, const Vec2& p,
+                                  int nearest, double xi);
+
 // The master edge of block `master_block` for slave boundary node `slave`, or false when there is
 // none or its gap is not below the activation distance. master_box: the master block's entry of
 // narrow_phase_boxes (nodes outside it are rejected early). frames: boundary_edge_frames(x).

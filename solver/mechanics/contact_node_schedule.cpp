@@ -52,21 +52,9 @@ Verdict classify(const ContactBoundary& cb, const std::vector<Vec2>& x, const st
     }
   }
   if (nearest < 0) return Verdict::Drop;  // a block without edges has no contacts
-  {
-    const EdgeFrame& f = frames[nearest];
-    Vec2 pseudo_normal = f.n;
-    Vec2 feature = f.a;
-    if (nearest_xi <= 0.0) {
-      pseudo_normal += frames[cb.edges[nearest].prev].n;
-    } else if (nearest_xi >= 1.0) {
-      feature = f.a + f.d;
-      pseudo_normal += frames[cb.edges[nearest].next].n;
-    }
-    const bool outside = (p - feature).dot(pseudo_normal) > 0.0;
-    if (outside &&
-        nearest_dist - 2.0 * m > options.activation_distance + options.corner_tolerance * (longest + 2.0 * m))
-      return Verdict::Drop;
-  }
+  if (outside_from_closest_feature(cb, frames, p, nearest, nearest_xi) &&
+      nearest_dist - 2.0 * m > options.activation_distance + options.corner_tolerance * (longest + 2.0 * m))
+    return Verdict::Drop;
 
   if (!skippable) return Verdict::Test;
   const Vec2 n_s = frames[sn.edge_in].n + frames[sn.edge_out].n;
