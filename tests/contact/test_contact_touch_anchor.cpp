@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "contact_test_forces.h"
 #include "contact_test_meshes.h"
 #include "mechanics/contact_manager.h"
 
@@ -33,24 +34,9 @@ ContactManager make_manager(const Mesh& m) {
   return ContactManager(m, kThickness, ContactSettings{}, {dry_interface()}, [](int, int) { return 0; });
 }
 
-// Forces on the nodes (-f_int) at displacement u.
-Eigen::VectorXd node_forces(ContactManager& cm, const Eigen::VectorXd& u) {
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(u.size());
-  cm.add_internal_force(u, f, nullptr);
-  return -f;
-}
-
-Vec2 block_resultant(const Mesh& m, int block, const Eigen::VectorXd& f) {
-  Vec2 r = Vec2::Zero();
-  for (int i = m.blocks[block].first_node; i < m.blocks[block].first_node + m.blocks[block].num_nodes; ++i)
-    r += Vec2(f(2 * i), f(2 * i + 1));
-  return r;
-}
-
-void translate_block(const Mesh& m, int block, const Vec2& d, Eigen::VectorXd& u) {
-  for (int i = m.blocks[block].first_node; i < m.blocks[block].first_node + m.blocks[block].num_nodes; ++i)
-    u.segment<2>(2 * i) = d;
-}
+using test::block_resultant;
+using test::node_forces;
+using test::translate_block;
 
 // Lower block [0, 1] x [0, 0.5] and upper block [0, 1] x [0.5 + lift, 1 + lift].
 Mesh stacked_pair(double lift) {
