@@ -29,55 +29,46 @@ struct JointCase {
   std::array<InterfaceHistory, kMaxJointPoints> history{};
   Vec8d x;
   JointCase() {
-    InterfaceSegment s;
-    s.a0 = 0;
-    s.a1 = 1;
-    s.b0 = 2;
-    s.b1 = 3;
-    s.length = 1.0;
-    element = JointElement::from(s);
+    element = JointElement::from(test::joint_segment(0, 1, 2, 3));
     // Bonded, open in the pre-peak range and sheared elastically.
     x << 1, 1, 0, 1, 0 + 2e-6, 1 + 2e-6, 1 + 3e-6, 1 + 4e-6;
   }
 };
 
-void BM_TriangleForce(benchmark::State& state) {
-  TriangleCase c;
+// Times kernel(c) on one Case c, its positions c.x opaque to the optimiser at every iteration.
+template <class Case, class Kernel>
+void time_kernel(benchmark::State& state, Kernel kernel) {
+  Case c;
   for (auto _ : state) {
     benchmark::DoNotOptimize(c.x);
-    Vec6d f = triangle_force(c.ref, c.mat, c.x);
-    benchmark::DoNotOptimize(f);
+    auto out = kernel(c);  // a Vec6d / Vec8d or a force-tangent struct, evaluated (no expression)
+    benchmark::DoNotOptimize(out);
   }
+}
+
+void BM_TriangleForce(benchmark::State& state) {
+  time_kernel<TriangleCase>(state, [](const TriangleCase& c) -> Vec6d { return triangle_force(c.ref, c.mat, c.x); });
 }
 BENCHMARK(BM_TriangleForce);
 
 void BM_TriangleForceAndTangent(benchmark::State& state) {
-  TriangleCase c;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(c.x);
-    TriangleForceTangent k = triangle_force_and_tangent(c.ref, c.mat, c.x);
-    benchmark::DoNotOptimize(k);
-  }
+  time_kernel<TriangleCase>(state, [](const TriangleCase& c) -> TriangleForceTangent {
+    return triangle_force_and_tangent(c.ref, c.mat, c.x);
+  });
 }
 BENCHMARK(BM_TriangleForceAndTangent);
 
 void BM_JointForce(benchmark::State& state) {
-  JointCase c;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(c.x);
-    Vec8d f = joint_force(c.element, c.law, 1.0, c.x, c.history.data(), nullptr);
-    benchmark::DoNotOptimize(f);
-  }
+  time_kernel<JointCase>(state, [](const JointCase& c) -> Vec8d {
+    return joint_force(c.element, c.law, 1.0, c.x, c.history.data(), nullptr);
+  });
 }
 BENCHMARK(BM_JointForce);
 
 void BM_JointForceAndTangent(benchmark::State& state) {
-  JointCase c;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(c.x);
-    JointForceTangent k = joint_force_and_tangent(c.element, c.law, 1.0, c.x, c.history.data(), nullptr);
-    benchmark::DoNotOptimize(k);
-  }
+  time_kernel<JointCase>(state, [](const JointCase& c) -> JointForceTangent {
+    return joint_force_and_tangent(c.element, c.law, 1.0, c.x, c.history.data(), nullptr);
+  });
 }
 BENCHMARK(BM_JointForceAndTangent);
 

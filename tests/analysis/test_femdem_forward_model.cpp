@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "core/input_error.h"
+#include "forward_model_fixture.h"
 #include "identification/forward_model.h"
-#include "model_builders.h"
 
 namespace femdem {
 namespace {
@@ -16,19 +16,9 @@ namespace {
 using test::json;
 using identification::ForwardModelSpec;
 
+// The block on the ground (forward_model_fixture.h), parameters (E, rho).
 ForwardModelSpec column_spec(const json& options) {
-  json m = test::base_model("one block under self-weight", 32e9, 0.15, 2500);
-  m["blocks"] = json::array({test::block("b", test::rectangle(0, 0, 1, 2), {{"max_size", 0.5}})});
-  m["boundary_conditions"] = json::array({{{"type", "fixed"}, {"where", {{"y", 0.0}}}}});
-  m["output"]["control_points"] = json::array({{{"name", "top_left"}, {"point", {0.0, 2.0}}},
-                                               {{"name", "top_right"}, {"point", {1.0, 2.0}}}});
-  ForwardModelSpec spec;
-  spec.model = m;
-  spec.model_file = "column.json";
-  spec.parameter_pointers = {"/materials/0/E", "/materials/0/rho"};
-  spec.options = options;
-  spec.problem_file = "problem.json";
-  return spec;
+  return test::forward_model_spec(test::block_under_self_weight(true), options);
 }
 
 TEST(FemdemForwardModel, OutputsScaleWithRhoOverE) {

@@ -12,39 +12,21 @@
 
 #include "analysis/simulation.h"
 #include "core/input_error.h"
+#include "forward_model_fixture.h"
 #include "identification/forward_model.h"
-#include "model_builders.h"
 
 namespace femdem {
 namespace {
 
-using identification::ForwardModelSpec;
 using test::json;
 
 constexpr double kG = 9.81;
 
 // A 1 x 2 m stone block (E, rho patched by the identification), control points on its top.
-json block_model(bool supported) {
-  json m = test::base_model("block under self-weight", 32e9, 0.15, 2500, kG);
-  m["blocks"] = json::array({test::block("b", test::rectangle(0, 0, 1, 2), {{"max_size", 0.5}})});
-  if (supported) m["boundary_conditions"] = json::array({{{"type", "fixed"}, {"where", {{"y", 0.0}}}}});
-  m["output"]["control_points"] = json::array({{{"name", "top_left"}, {"point", {0.0, 2.0}}},
-                                               {{"name", "top_right"}, {"point", {1.0, 2.0}}}});
-  return m;
-}
-
-ForwardModelSpec spec_of(const json& model, const json& options) {
-  ForwardModelSpec spec;
-  spec.model = model;
-  spec.model_file = "block.json";
-  spec.parameter_pointers = {"/materials/0/E", "/materials/0/rho"};
-  spec.options = options;
-  spec.problem_file = "problem.json";
-  return spec;
-}
+json block_model(bool supported) { return test::block_under_self_weight(supported, kG); }
 
 std::vector<double> evaluate(const json& model, const json& options, const std::vector<double>& params) {
-  const auto fm = identification::make_femdem_forward_model(spec_of(model, options));
+  const auto fm = identification::make_femdem_forward_model(test::forward_model_spec(model, options));
   std::vector<double> out;
   EXPECT_TRUE(fm->evaluate(params, &out));
   return out;
@@ -111,7 +93,7 @@ TEST(ForwardModelSnapshot, StaticOptionOverridesADynamicFile) {
 
 void expect_input_error(const json& options, const std::string& pointer, const std::string& reason_part) {
   try {
-    identification::make_femdem_forward_model(spec_of(block_model(true), options));
+    identification::make_femdem_forward_model(test::forward_model_spec(block_model(true), options));
     FAIL() << "expected an InputError for " << options.dump();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "problem.json");

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include "common/verification_record.h"
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "contact_test_meshes.h"
 #include "mechanics/contact_manager.h"
@@ -16,6 +18,69 @@ namespace {
 
 constexpr double kG = 9.81;  // [m/s^2]
 
+// Ground [-3, 3] x [-0.5, 0] (block 0, fixed) and a moving block (block 1) of CST triangles.
+Mesh ground_and_block(double x0, double y0, double x1, double y1) {
+  Mesh m;
+  test::add_rectangle(m, -3.0, -0.5, 3.0, 0.0);
+  test::add_rectangle(m, x0, y0, x1, y1);
+  return m;
+}
+
+// Stone of E = 1 GPa, nu = 0.2 and density rho, unit thickness.
+TriangleMaterial stone(double rho, PlaneKind plane) {
+  Material s;
+  s.E = 1e9;
+  s.nu = 0.2;
+  s.rho = rho;
+  return TriangleMaterial::from(s, plane, 1.0);
+}
+
+// The dry contact between ground and block: penalties 1e10 N/m^3, friction coefficient mu.
+ContactManager dry_manager(const Mesh& m, double mu) {
+  InterfaceProperties dry;
+  dry.pn = 1e10;
+  dry.pt = 1e10;
+  dry.mu = mu;
+  return ContactManager(m, 1.0, ContactSettings{}, {dry}, [](int, int) { return 0; });
+}
+
+// The moving block's CST elements: their reference shapes, the lumped nodal masses (indexed by
+// global node, zero on the ground), the elastic forces and strain energies at displacement u.
+struct BlockElements {
+  BlockElements(const Mesh& mesh, const TriangleMaterial& material)
+      : m(mesh), mat(material), first(mesh.blocks[1].first_triangle), mass(mesh.num_nodes(), 0.0) {
+    for (int t = first; t < m.num_triangles(); ++t) {
+      const std::array<int, 3>& tri = m.triangles[t];
+      refs.push_back(TriangleReference::from(m.nodes[tri[0]], m.nodes[tri[1]], m.nodes[tri[2]]));
+      for (int a = 0; a < 3; ++a) mass[tri[a]] += triangle_lumped_mass(refs.back(), mat);
+    }
+  }
+  int size() const { return static_cast<int>(refs.size()); }
+  // Current corner positions of element k.
+  Vec6d positions(int k, const Eigen::VectorXd& u) const {
+    const std::array<int, 3>& tri = m.triangles[first + k];
+    Vec6d x;
+    for (int a = 0; a < 3; ++a) x.segment<2>(2 * a) = m.nodes[tri[a]] + u.segment<2>(2 * tri[a]);
+    return x;
+  }
+  double strain_energy(int k, const Eigen::VectorXd& u) const {
+    return triangle_strain_energy(refs[k], mat, positions(k, u));
+  }
+  // Adds every element's internal force at u to f.
+  void add_forces(const Eigen::VectorXd& u, Eigen::VectorXd& f) const {
+    for (int k = 0; k < size(); ++k) {
+      const Vec6d fe = triangle_force<double>(refs[k], mat, positions(k, u));
+      const std::array<int, 3>& tri = m.triangles[first + k];
+      for (int a = 0; a < 3; ++a) f.segment<2>(2 * tri[a]) += fe.segment<2>(2 * a);
+    }
+  }
+  const Mesh& m;
+  TriangleMaterial mat;
+  int first;  // the block's first triangle
+  std::vector<TriangleReference> refs;
+  std::vector<double> mass;
+};
+
 struct SlideResult {
   double displacement_along = 0.0;  // slider centroid displacement along the incline (+ uphill) [m]
   double late_displacement = 0.0;   // its change over the last 20 % of the run [m]
@@ -25,31 +90,15 @@ struct SlideResult {
 
 // alpha: mass-proportional damping [1/s] (nodal force -alpha m v), 0 for the energy check.
 SlideResult slide(double theta, double mu, double duration, double alpha = 0.0) {
-  // Ground [-3, 3] x [-0.5, 0] (fixed) and slider [-0.5, 0.5] x [0, 0.5], turned by theta.
-  Mesh m;
-  test::add_rectangle(m, -3.0, -0.5, 3.0, 0.0);
-  test::add_rectangle(m, -0.5, 0.0, 0.5, 0.5);
+  // Slider [-0.5, 0.5] x [0, 0.5] on the ground, the whole turned by theta.
+  Mesh m = ground_and_block(-0.5, 0.0, 0.5, 0.5);
   for (Vec2& p : m.nodes) p = test::rigid(p, theta, Vec2::Zero());
-  Material stone;
-  stone.E = 1e9;
-  stone.nu = 0.2;
-  stone.rho = 2000.0;
-  const TriangleMaterial mat = TriangleMaterial::from(stone, PlaneKind::PlaneStrain, 1.0);
-  InterfaceProperties dry;
-  dry.pn = 1e10;
-  dry.pt = 1e10;
-  dry.mu = mu;
-  ContactManager cm(m, 1.0, ContactSettings{}, {dry}, [](int, int) { return 0; });
+  const BlockElements slider(m, stone(2000.0, PlaneKind::PlaneStrain));
+  const std::vector<double>& mass = slider.mass;
+  ContactManager cm = dry_manager(m, mu);
 
   const int n = m.num_nodes();
   const int first = m.blocks[1].first_node;  // slider nodes [first, n); ground nodes fixed
-  std::vector<TriangleReference> refs;
-  std::vector<double> mass(n, 0.0);
-  for (int t = m.blocks[1].first_triangle; t < m.num_triangles(); ++t) {
-    const std::array<int, 3>& tri = m.triangles[t];
-    refs.push_back(TriangleReference::from(m.nodes[tri[0]], m.nodes[tri[1]], m.nodes[tri[2]]));
-    for (int a = 0; a < 3; ++a) mass[tri[a]] += triangle_lumped_mass(refs.back(), mat);
-  }
   const Vec2 gravity(0.0, -kG);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * n), v = u, v_half = u, f_int = u;
   // Stable step: contact omega = sqrt(k_max / m_min) ~ 5e3 rad/s, element c / h ~ 1.6e3 1/s.
@@ -61,24 +110,13 @@ SlideResult slide(double theta, double mu, double duration, double alpha = 0.0) 
       e += 0.5 * mass[i] * vel.segment<2>(2 * i).squaredNorm();
       e -= mass[i] * gravity.dot(m.nodes[i] + Vec2(u(2 * i), u(2 * i + 1)));
     }
-    int k = 0;
-    for (int t = m.blocks[1].first_triangle; t < m.num_triangles(); ++t, ++k) {
-      Vec6d x;
-      for (int a = 0; a < 3; ++a) x.segment<2>(2 * a) = m.nodes[m.triangles[t][a]] + u.segment<2>(2 * m.triangles[t][a]);
-      e += triangle_strain_energy(refs[k], mat, x);
-    }
+    for (int k = 0; k < slider.size(); ++k) e += slider.strain_energy(k, u);
     return e;
   };
   auto accelerations = [&](Eigen::VectorXd& acc) {
     f_int.setZero();
     cm.add_internal_force(u, f_int, nullptr);
-    int k = 0;
-    for (int t = m.blocks[1].first_triangle; t < m.num_triangles(); ++t, ++k) {
-      Vec6d x;
-      for (int a = 0; a < 3; ++a) x.segment<2>(2 * a) = m.nodes[m.triangles[t][a]] + u.segment<2>(2 * m.triangles[t][a]);
-      const Vec6d fe = triangle_force<double>(refs[k], mat, x);
-      for (int a = 0; a < 3; ++a) f_int.segment<2>(2 * m.triangles[t][a]) += fe.segment<2>(2 * a);
-    }
+    slider.add_forces(u, f_int);
     acc.setZero(2 * n);
     for (int i = first; i < n; ++i)
       acc.segment<2>(2 * i) = gravity - f_int.segment<2>(2 * i) / mass[i] - alpha * v_half.segment<2>(2 * i);
@@ -156,27 +194,12 @@ TEST(ContactDynamics, BlockSticksBelowTheFrictionAngle) {
 // its friction from the increment in which it closes: anchoring a closing contact at its current
 // projection instead loses w mu |tn| dt per corner (0.8 % of the tangential impulse here).
 TEST(ContactDynamics, SlidingLandingTransfersMuTimesTheNormalImpulse) {
-  Mesh m;
-  test::add_rectangle(m, -3.0, -0.5, 3.0, 0.0);
-  test::add_rectangle(m, 0.0, 1e-6, 0.5, 0.25);  // 1 micrometre above the ground
-  Material stone;
-  stone.E = 1e9;
-  stone.nu = 0.2;
-  stone.rho = 2500.0;
-  const TriangleMaterial mat = TriangleMaterial::from(stone, PlaneKind::PlaneStress, 1.0);
-  InterfaceProperties dry;
-  dry.pn = 1e10;
-  dry.pt = 1e10;
-  dry.mu = 0.5;
-  ContactManager cm(m, 1.0, ContactSettings{}, {dry}, [](int, int) { return 0; });
+  const Mesh m = ground_and_block(0.0, 1e-6, 0.5, 0.25);  // 1 micrometre above the ground
+  const BlockElements block(m, stone(2500.0, PlaneKind::PlaneStress));
+  const std::vector<double>& mass = block.mass;
+  const double mu = 0.5;
+  ContactManager cm = dry_manager(m, mu);
   const int n = m.num_nodes(), first = m.blocks[1].first_node;
-  std::vector<TriangleReference> refs;
-  std::vector<double> mass(n, 0.0);
-  for (int t = m.blocks[1].first_triangle; t < m.num_triangles(); ++t) {
-    const std::array<int, 3>& tri = m.triangles[t];
-    refs.push_back(TriangleReference::from(m.nodes[tri[0]], m.nodes[tri[1]], m.nodes[tri[2]]));
-    for (int a = 0; a < 3; ++a) mass[tri[a]] += triangle_lumped_mass(refs.back(), mat);
-  }
   const double vx = 1.0, vy = 0.1;  // [m/s]; tangential impulse <= 2 mu m vy = 0.1 m vx
   Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * n), v = u, f = u;
   for (int i = first; i < n; ++i) v.segment<2>(2 * i) = Vec2(vx, -vy);
@@ -196,13 +219,7 @@ TEST(ContactDynamics, SlidingLandingTransfersMuTimesTheNormalImpulse) {
     touched = touched || cm.num_penetrating() > 0;
     if (touched && cm.contacts().empty()) break;  // rebounded and clear of the ground
     for (const ContactRecord& r : cm.contacts()) stuck += r.gap < 0.0 && !r.slipping ? 1 : 0;
-    int k = 0;
-    for (int t = m.blocks[1].first_triangle; t < m.num_triangles(); ++t, ++k) {
-      Vec6d x;
-      for (int a = 0; a < 3; ++a) x.segment<2>(2 * a) = m.nodes[m.triangles[t][a]] + u.segment<2>(2 * m.triangles[t][a]);
-      const Vec6d fe = triangle_force<double>(refs[k], mat, x);
-      for (int a = 0; a < 3; ++a) f.segment<2>(2 * m.triangles[t][a]) += fe.segment<2>(2 * a);
-    }
+    block.add_forces(u, f);
     cm.commit();
     for (int i = first; i < n; ++i) {
       v.segment<2>(2 * i) -= dt * f.segment<2>(2 * i) / mass[i];
@@ -215,7 +232,7 @@ TEST(ContactDynamics, SlidingLandingTransfersMuTimesTheNormalImpulse) {
   const Vec2 dp = momentum() - p0;
   EXPECT_GT(dp.y(), 1.5 * p0.norm() * vy / std::hypot(vx, vy));  // it bounced (penalty: nearly elastic)
   // Round-off of the summed forces over ~100 steps: 1e-9 of the impulse.
-  EXPECT_NEAR(dp.x(), -dry.mu * dp.y(), 1e-9 * dp.y());
+  EXPECT_NEAR(dp.x(), -mu * dp.y(), 1e-9 * dp.y());
 }
 
 }  // namespace

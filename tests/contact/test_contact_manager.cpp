@@ -15,26 +15,7 @@
 namespace femdem {
 namespace {
 
-InterfaceProperties dry_interface() {
-  InterfaceProperties p;
-  p.pn = 1.0e10;  // [N/m^3]
-  p.pt = 1.0e10;  // [N/m^3]
-  p.mu = 0.5;
-  return p;
-}
-const InterfaceLaw kLaw = contact_law(dry_interface());
-constexpr double kThickness = 0.2;           // [m]
-constexpr double kDelta = 1e-4;              // [m] overlap
-const double kPressure = kLaw.pn * kDelta;   // [Pa]
-const double kSlipLimit = kLaw.mu * kPressure / kLaw.pt;  // elastic slip at the Coulomb limit [m]
-
-ContactManager make_manager(const Mesh& m, ContactSettings settings = {}) {
-  return ContactManager(m, kThickness, settings, {dry_interface()}, [](int, int) { return 0; });
-}
-
-using test::block_resultant;
-using test::node_forces;
-using test::translate_block;
+using namespace test::dry_contact;  // the interface, manager and force helpers
 
 // Lower block [0, 1] x [0, 0.5] and upper block [0, 1] x [0.5 - delta, 1], faces split into
 // n_lower and n_upper segments. The mesh is optionally turned rigidly by `angle`.
@@ -210,30 +191,17 @@ TEST(ContactManager, OpeningDropsTheContactAndClosingStartsAfresh) {
 
 TEST(ContactManager, IntactJointsSuppressTheirContacts) {
   Mesh m = pressed_pair(1, 1);
-  // The joint segment between the lower top edge (edge 2: (1,.5)-(0,.5)) and the upper bottom
-  // edge (edge 0: (0,.5-d)-(1,.5-d)); point 0 of edge a faces point 1 of edge b.
-  InterfaceSegment seg;
-  seg.block_a = 0;
-  seg.block_b = 1;
-  seg.edge_a = 2;
-  seg.edge_b = 0;
-  seg.a0 = 2;
-  seg.a1 = 3;
-  seg.b0 = 4;
-  seg.b1 = 5;
-  seg.sa0 = 0.0;
-  seg.sa1 = 1.0;
-  seg.sb0 = 1.0;
-  seg.sb1 = 0.0;
-  seg.length = 1.0;
-  m.interfaces.push_back(seg);
-  auto joints = std::make_shared<JointContactSuppression>(m);
+  // The joint segment between the lower top edge (edge 2: (1,.5)-(0,.5), nodes 2-3) and the
+  // upper bottom edge (edge 0: (0,.5-d)-(1,.5-d), nodes 4-5); point 0 of edge a faces point 1 of
+  // edge b.
+  m.interfaces.push_back(test::bonded_segment(m, 0, 2, 1, 0));
+  const test::JointFilters joints(m);
   ContactManager cm = make_manager(m);
-  cm.set_suppression([joints](int s, int b, int e) { return (*joints)(s, b, e); });
+  cm.set_suppression(joints.covered);
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * m.num_nodes());
   EXPECT_EQ(node_forces(cm, u).norm(), 0.0);
   EXPECT_TRUE(cm.contacts().empty());
-  joints->set_intact(0, false);  // the joint broke: contact takes over
+  joints.suppression->set_intact(0, false);  // the joint broke: contact takes over
   const Eigen::VectorXd f = node_forces(cm, u);
   EXPECT_EQ(cm.contacts().size(), 4u);
   EXPECT_NEAR(block_resultant(m, 1, f).y(), kPressure * kThickness, 1e-9 * kPressure * kThickness);
@@ -249,33 +217,19 @@ TEST(ContactManager, IntactJointCoversItsEndNodeOnTheMastersNextEdgeAtAKink) {
   Mesh m;
   test::add_polygon_block(m, Polygon{{0, 0}, {2, 0}, {2, 1.1}, {1, 1}, {0, 1}});  // nodes 0-4
   test::add_rectangle(m, 0, 1, 1, 2);                                             // nodes 5-8
-  InterfaceSegment seg;  // master edge 3 (nodes 3, 4) with slave edge 0 (nodes 5, 6)
-  seg.block_a = 0;
-  seg.block_b = 1;
-  seg.edge_a = 3;
-  seg.edge_b = 0;
-  seg.a0 = 3;
-  seg.a1 = 4;
-  seg.b0 = 5;
-  seg.b1 = 6;
-  seg.sa0 = 0.0;
-  seg.sa1 = 1.0;
-  seg.sb0 = 1.0;
-  seg.sb1 = 0.0;
-  seg.length = 1.0;
-  m.interfaces.push_back(seg);
-  auto joints = std::make_shared<JointContactSuppression>(m);
-  EXPECT_TRUE((*joints)(6, 0, 3));   // the bonded edge, as before
-  EXPECT_TRUE((*joints)(6, 0, 2));   // the master's other edge at the kink
-  EXPECT_FALSE((*joints)(6, 0, 1));  // not at that vertex
-  EXPECT_TRUE((*joints)(3, 1, 1));   // the master's end node likewise on the slave's side edge
+  m.interfaces.push_back(test::bonded_segment(m, 0, 3, 1, 0));  // master edge 3 (nodes 3, 4), slave edge 0 (5, 6)
+  const test::JointFilters joints(m);
+  EXPECT_TRUE(joints.covered(6, 0, 3));   // the bonded edge, as before
+  EXPECT_TRUE(joints.covered(6, 0, 2));   // the master's other edge at the kink
+  EXPECT_FALSE(joints.covered(6, 0, 1));  // not at that vertex
+  EXPECT_TRUE(joints.covered(3, 1, 1));   // the master's end node likewise on the slave's side edge
   ContactManager cm = make_manager(m);
-  cm.set_suppression([joints](int s, int b, int e) { return (*joints)(s, b, e); });
+  cm.set_suppression(joints.covered);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * m.num_nodes());
   translate_block(m, 1, Vec2(0.01, -kDelta), u);  // node 6 at (1.01, 1 - kDelta): below edge 2
   EXPECT_EQ(node_forces(cm, u).norm(), 0.0);
   EXPECT_TRUE(cm.contacts().empty());
-  joints->set_intact(0, false);
+  joints.suppression->set_intact(0, false);
   node_forces(cm, u);
   bool on_edge_2 = false;
   for (const ContactRecord& r : cm.contacts())

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "../mesh/running_bond_wall.h"
+#include "contact_test_forces.h"
 #include "contact_test_meshes.h"
 #include "mechanics/contact_boundary.h"
 #include "mechanics/contact_manager.h"
@@ -85,11 +86,7 @@ struct Wall {
 };
 std::unique_ptr<Wall> wall(double max_size) {
   auto w = std::make_unique<Wall>();
-  MeshControl control;
-  if (max_size > 0.0) {
-    control.kind = MeshControl::Kind::MaxSize;
-    control.max_size = max_size;
-  }
+  const MeshControl control = max_size > 0.0 ? testing::max_size(max_size) : MeshControl{};
   w->model = testing::running_bond_wall(4, 5, 0.22, 0.06, control);
   w->mesh = build_mesh(w->model);
   w->cb = ContactBoundary::build(w->mesh);
@@ -98,13 +95,40 @@ std::unique_ptr<Wall> wall(double max_size) {
 
 constexpr double kMargin = 0.01;  // [m] search margin: the schedule holds for motions <= 5 mm
 
+// How far node i of the wall is pressed when every course goes `depth` into the one below
+// (course k, of height 0.06 m, down by k depth).
+double course_drop(const Wall& w, int i, double depth) {
+  return depth * std::round(w.model.blocks[w.mesh.node_block[i]].polygon[0].y() / 0.06);
+}
+
+// A wall with its joints, the manager's candidate pairs (default detection options) and the node
+// schedule built with the skip rule for motions up to half the margin.
+struct ScheduledWall {
+  explicit ScheduledWall(double max_size)
+      : w(wall(max_size)), joints(w->mesh), pairs(candidates(w->cb, w->mesh.nodes, kMargin, opt)) {
+    build_node_schedule(w->cb, w->mesh.nodes, pairs, 0.5 * kMargin, opt, joints.skippable, schedule);
+  }
+  // The scheduled and the full detection at positions x, the covered contacts dropped.
+  std::vector<NodeEdgeContact> scheduled(const std::vector<Vec2>& x) {
+    return scheduled_detection(w->cb, x, schedule, opt, joints.covered, joints.skippable);
+  }
+  std::vector<NodeEdgeContact> full(const std::vector<Vec2>& x) const {
+    return full_detection(w->cb, x, pairs, opt, joints.covered);
+  }
+  std::unique_ptr<Wall> w;
+  ContactDetectionOptions opt;
+  test::JointFilters joints;
+  std::vector<BlockPair> pairs;
+  NodeSchedule schedule;
+};
+
 TEST(ContactNodeSchedule, ExactWithoutTheSkipRuleForEveryMotionWithinTheBound) {
   for (double max_size : {0.0, 0.03}) {
     const auto w = wall(max_size);
     ContactDetectionOptions opt;
     opt.activation_distance = 2e-3;  // [m] so that many nodes are near but not in contact
-    auto joints = std::make_shared<JointContactSuppression>(w->mesh);
-    const MasterEdgeFilter covered = [joints](int s, int b, int e) { return (*joints)(s, b, e); };
+    const test::JointFilters joints(w->mesh);
+    const MasterEdgeFilter& covered = joints.covered;
     const std::vector<BlockPair> pairs = candidates(w->cb, w->mesh.nodes, kMargin, opt);
     std::mt19937_64 rng(7);
     for (const MasterEdgeFilter& filter : {MasterEdgeFilter{}, covered}) {
@@ -167,21 +191,13 @@ TEST(ContactNodeSchedule, ExactForBlocksClosingInByTheFullBound) {
 // far beyond it: with every joint intact and undamaged, the skipped nodes hide no contact.
 TEST(ContactNodeSchedule, SkippedNodesOfUndamagedJointsHideNoContact) {
   for (double max_size : {0.0, 0.03}) {
-    const auto w = wall(max_size);
-    ContactDetectionOptions opt;
-    auto joints = std::make_shared<JointContactSuppression>(w->mesh);
-    const MasterEdgeFilter covered = [joints](int s, int b, int e) { return (*joints)(s, b, e); };
-    const MasterEdgeFilter skippable = [joints](int s, int b, int e) { return joints->skippable(s, b, e); };
-    const std::vector<BlockPair> pairs = candidates(w->cb, w->mesh.nodes, kMargin, opt);
-    NodeSchedule schedule;
-    build_node_schedule(w->cb, w->mesh.nodes, pairs, 0.5 * kMargin, opt, skippable, schedule);
-    EXPECT_GT(schedule.num_certified, 0);
+    ScheduledWall s(max_size);
+    EXPECT_GT(s.schedule.num_certified, 0);
     std::mt19937_64 rng(11);
     for (double radius : {1e-6, 1e-4, 1e-3}) {
       for (int trial = 0; trial < 40; ++trial) {
-        const std::vector<Vec2> x = jiggled(w->mesh.nodes, radius, rng);
-        expect_same(scheduled_detection(w->cb, x, schedule, opt, covered, skippable),
-                    full_detection(w->cb, x, pairs, opt, covered));
+        const std::vector<Vec2> x = jiggled(s.w->mesh.nodes, radius, rng);
+        expect_same(s.scheduled(x), s.full(x));
       }
     }
   }
@@ -191,28 +207,20 @@ TEST(ContactNodeSchedule, SkippedNodesOfUndamagedJointsHideNoContact) {
 // damaged (no longer skippable) re-includes its nodes without a schedule rebuild, and the
 // contacts across its face, real once it is handed over, are found.
 TEST(ContactNodeSchedule, AJointHandedOverOrDamagedReincludesItsNodesAtOnce) {
-  const auto w = wall(0.0);
-  ContactDetectionOptions opt;
-  auto joints = std::make_shared<JointContactSuppression>(w->mesh);
-  const MasterEdgeFilter covered = [joints](int s, int b, int e) { return (*joints)(s, b, e); };
-  const MasterEdgeFilter skippable = [joints](int s, int b, int e) { return joints->skippable(s, b, e); };
-  const std::vector<BlockPair> pairs = candidates(w->cb, w->mesh.nodes, kMargin, opt);
-  NodeSchedule schedule;
-  build_node_schedule(w->cb, w->mesh.nodes, pairs, 0.5 * kMargin, opt, skippable, schedule);
+  ScheduledWall s(0.0);
   // Every course pressed 1 um into the one below: all bed joints penetrate.
-  std::vector<Vec2> x = w->mesh.nodes;
-  for (int i = 0; i < w->mesh.num_nodes(); ++i)
-    x[i].y() -= 1e-6 * std::round(w->model.blocks[w->mesh.node_block[i]].polygon[0].y() / 0.06);
-  EXPECT_TRUE(scheduled_detection(w->cb, x, schedule, opt, covered, skippable).empty());
+  std::vector<Vec2> x = s.w->mesh.nodes;
+  for (int i = 0; i < s.w->mesh.num_nodes(); ++i) x[i].y() -= course_drop(*s.w, i, 1e-6);
+  EXPECT_TRUE(s.scheduled(x).empty());
   // Damage half of the segments (still intact: contacts dropped), hand the other half over.
-  const int ns = static_cast<int>(w->mesh.interfaces.size());
+  const int ns = static_cast<int>(s.w->mesh.interfaces.size());
   for (int k = 0; k < ns; ++k) {
-    if (k % 2 == 0) joints->set_undamaged(k, false);
-    else joints->set_intact(k, false);
+    if (k % 2 == 0) s.joints.suppression->set_undamaged(k, false);
+    else s.joints.suppression->set_intact(k, false);
   }
-  const std::vector<NodeEdgeContact> found = scheduled_detection(w->cb, x, schedule, opt, covered, skippable);
+  const std::vector<NodeEdgeContact> found = s.scheduled(x);
   EXPECT_FALSE(found.empty());
-  expect_same(found, full_detection(w->cb, x, pairs, opt, covered));
+  expect_same(found, s.full(x));
 }
 
 // Master B is L-shaped; slave A sits on B's step, bonded to it, its left side 3 mm from B's
@@ -224,25 +232,11 @@ TEST(ContactNodeSchedule, ANodeBesideAReflexCornerIsNeverSkipped) {
   Mesh m;
   test::add_polygon_block(m, {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});  // B: nodes 0..5
   test::add_rectangle(m, 1.003, 1, 2, 1.5);                                      // A: nodes 6..9
-  InterfaceSegment seg;  // B's edge 2 ((2,1)-(1,1)) on [0, 0.997] bonded to A's edge 0
-  seg.block_a = 0;
-  seg.block_b = 1;
-  seg.edge_a = 2;
-  seg.edge_b = 0;
-  seg.a0 = 2;
-  seg.a1 = 3;
-  seg.b0 = 6;
-  seg.b1 = 7;
-  seg.sa0 = 0.0;
-  seg.sa1 = 0.997;
-  seg.sb0 = 1.0;
-  seg.sb1 = 0.0;
-  seg.length = 0.997;
-  m.interfaces.push_back(seg);
+  // B's edge 2 ((2,1)-(1,1), nodes 2-3) on [0, 0.997] bonded to A's edge 0 (nodes 6-7).
+  m.interfaces.push_back(test::bonded_segment(m, 0, 2, 1, 0, 0.997));
   const ContactBoundary cb = ContactBoundary::build(m);
-  auto joints = std::make_shared<JointContactSuppression>(m);
-  const MasterEdgeFilter covered = [joints](int s, int b, int e) { return (*joints)(s, b, e); };
-  const MasterEdgeFilter skippable = [joints](int s, int b, int e) { return joints->skippable(s, b, e); };
+  const test::JointFilters joints(m);
+  const MasterEdgeFilter &covered = joints.covered, &skippable = joints.skippable;
   ASSERT_TRUE(covered(6, 0, 2));
   ASSERT_FALSE(covered(6, 0, 3));
   ContactDetectionOptions opt;
@@ -279,9 +273,7 @@ TEST(ContactNodeSchedule, AFastMovingBlockIsStillDetected) {
   Mesh m;
   test::add_rectangle(m, 0, 0, 1, 0.5);
   test::add_rectangle(m, 0, 0.8, 1, 1.3);  // 0.3 m above: out of every box
-  InterfaceProperties p;
-  p.pn = p.pt = 1e10;
-  p.mu = 0.5;
+  const InterfaceProperties p = test::dry_contact::dry_interface();
   ContactManagerOptions options;
   options.search_margin = 0.02;  // [m]
   ContactManager cm(m, 1.0, ContactSettings{}, {p}, [](int, int) { return 0; }, options);
@@ -311,17 +303,14 @@ namespace {
 TEST(ContactNodeSchedule, TheManagerRevalidatesCertificatesWhenTheJointsChange) {
   const auto w = wall(0.0);
   ContactManager cm = ContactManager::for_model(w->model, w->mesh);
-  auto joints = std::make_shared<JointContactSuppression>(w->mesh);
-  cm.set_suppression([joints](int s, int b, int e) { return (*joints)(s, b, e); },
-                     [joints](int s, int b, int e) { return joints->skippable(s, b, e); },
-                     [joints]() { return joints->generation(); });
+  const test::JointFilters joints(w->mesh);
+  cm.set_suppression(joints.covered, joints.skippable, [j = joints.suppression]() { return j->generation(); });
   Eigen::VectorXd u = Eigen::VectorXd::Zero(2 * w->mesh.num_nodes()), f = u;
-  for (int i = 0; i < w->mesh.num_nodes(); ++i)
-    u(2 * i + 1) = -1e-6 * std::round(w->model.blocks[w->mesh.node_block[i]].polygon[0].y() / 0.06);
+  for (int i = 0; i < w->mesh.num_nodes(); ++i) u(2 * i + 1) = -course_drop(*w, i, 1e-6);
   cm.add_internal_force(u, f, nullptr);
   EXPECT_TRUE(cm.contacts().empty());
   EXPECT_GT(cm.node_schedule().num_certified, 0);
-  for (int k = 0; k < static_cast<int>(w->mesh.interfaces.size()); ++k) joints->set_intact(k, false);
+  for (int k = 0; k < static_cast<int>(w->mesh.interfaces.size()); ++k) joints.suppression->set_intact(k, false);
   cm.add_internal_force(u, f, nullptr);
   EXPECT_EQ(cm.num_broad_phase_rebuilds(), 1);
   // Every joint handed over: the same contacts and forces as a manager without joints.

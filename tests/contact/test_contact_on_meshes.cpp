@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "../mesh/running_bond_wall.h"
+#include "contact_test_meshes.h"
 #include "mechanics/contact_boundary.h"
 #include "mechanics/contact_manager.h"
 #include "mechanics/contact_suppression.h"
@@ -44,12 +45,7 @@ double top_course_force(const PressedWall& w, const Eigen::VectorXd& f_int) {
   return fy;
 }
 
-MeshControl max_size(double h) {
-  MeshControl c;
-  c.kind = MeshControl::Kind::MaxSize;
-  c.max_size = h;
-  return c;
-}
+using testing::max_size;
 
 TEST(ContactOnMeshes, BoundaryLoopsOfMesherOutput) {
   for (const MeshControl& control : {MeshControl{}, max_size(0.03)}) {
@@ -85,8 +81,8 @@ TEST(ContactOnMeshes, IntactJointSegmentsSuppressTheirContacts) {
   const PressedWall w = pressed_wall(max_size(0.05));
   ASSERT_FALSE(w.mesh.interfaces.empty());
   ContactManager cm = ContactManager::for_model(w.model, w.mesh);
-  auto joints = std::make_shared<JointContactSuppression>(w.mesh);
-  cm.set_suppression([joints](int s, int b, int e) { return (*joints)(s, b, e); });
+  const test::JointFilters joints(w.mesh);
+  cm.set_suppression(joints.covered);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(w.u.size());
   cm.add_internal_force(w.u, f, nullptr);
   EXPECT_TRUE(cm.contacts().empty());  // every joint intact: the joint elements carry the wall
@@ -96,7 +92,7 @@ TEST(ContactOnMeshes, IntactJointSegmentsSuppressTheirContacts) {
   for (std::size_t k = 0; k < w.mesh.interfaces.size(); ++k) {
     const InterfaceSegment& s = w.mesh.interfaces[k];
     if (w.model.blocks[s.block_b].name == "c2b0" && w.model.blocks[s.block_a].name == "c1b0") {
-      joints->set_intact(static_cast<int>(k), false);
+      joints.suppression->set_intact(static_cast<int>(k), false);
       broken = s.block_b;
     }
   }
@@ -109,7 +105,7 @@ TEST(ContactOnMeshes, IntactJointSegmentsSuppressTheirContacts) {
     EXPECT_TRUE((a == "c2b0" && b == "c1b0") || (a == "c1b0" && b == "c2b0")) << a << " on " << b;
   }
   // Breaking everything restores the full bed-joint force.
-  for (std::size_t k = 0; k < w.mesh.interfaces.size(); ++k) joints->set_intact(static_cast<int>(k), false);
+  for (std::size_t k = 0; k < w.mesh.interfaces.size(); ++k) joints.suppression->set_intact(static_cast<int>(k), false);
   f.setZero();
   cm.add_internal_force(w.u, f, nullptr);
   const double expected = w.model.interfaces[0].pn * kDelta * 0.88;

@@ -17,26 +17,7 @@
 namespace femdem {
 namespace {
 
-InterfaceProperties dry_interface() {
-  InterfaceProperties p;
-  p.pn = 1.0e10;  // [N/m^3]
-  p.pt = 1.0e10;  // [N/m^3]
-  p.mu = 0.5;
-  return p;
-}
-const InterfaceLaw kLaw = contact_law(dry_interface());
-constexpr double kThickness = 0.2;                        // [m]
-constexpr double kDelta = 1e-4;                           // [m] penetration
-const double kPressure = kLaw.pn * kDelta;                // [Pa]
-const double kSlipLimit = kLaw.mu * kPressure / kLaw.pt;  // elastic slip at the Coulomb limit [m]
-
-ContactManager make_manager(const Mesh& m) {
-  return ContactManager(m, kThickness, ContactSettings{}, {dry_interface()}, [](int, int) { return 0; });
-}
-
-using test::block_resultant;
-using test::node_forces;
-using test::translate_block;
+using namespace test::dry_contact;  // the interface, manager and force helpers
 
 // Lower block [0, 1] x [0, 0.5] and upper block [0, 1] x [0.5 + lift, 1 + lift].
 Mesh stacked_pair(double lift) {

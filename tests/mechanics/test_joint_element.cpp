@@ -26,18 +26,9 @@ struct TwoSquares {
   std::vector<Vec2> nodes{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 1}, {1, 1}, {1, 2}, {0, 2}};
   std::vector<std::array<int, 3>> tris{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}};
   InterfaceSegment segment() const {
-    InterfaceSegment s;
+    InterfaceSegment s = test::joint_segment(2, 3, 4, 5);
     s.block_a = 0;
     s.block_b = 1;
-    s.a0 = 2;
-    s.a1 = 3;
-    s.b0 = 4;
-    s.b1 = 5;
-    s.sa0 = 0;
-    s.sa1 = 1;
-    s.sb0 = 1;
-    s.sb1 = 0;
-    s.length = 1.0;
     return s;
   }
 };
@@ -275,17 +266,7 @@ TEST(JointElement, ElasticForceIsGradientOfStoredEnergy) {
 // (2,1) -> (0,1); the segment covers sa in [0, 0.5] and edge b = (1,1) -> (2,1), sb in [1, 0].
 TEST(JointElement, TJunctionSegmentDistributesForcesByShapeFunctions) {
   const std::vector<Vec2> nodes{{2, 1}, {0, 1}, {1, 1}, {2, 1}};
-  InterfaceSegment s;
-  s.a0 = 0;
-  s.a1 = 1;
-  s.b0 = 2;
-  s.b1 = 3;
-  s.sa0 = 0.0;
-  s.sa1 = 0.5;
-  s.sb0 = 1.0;
-  s.sb1 = 0.0;
-  s.length = 1.0;
-  const JointElement e = JointElement::from(s);
+  const JointElement e = JointElement::from(test::joint_segment(0, 1, 2, 3, 0.5));
   const InterfaceLaw law = InterfaceLaw::from(mortar());
   std::vector<Vec2> x = nodes;
   const double d = 0.5 * law.delta_p;

@@ -1,5 +1,6 @@
 // Test and benchmark models built directly as Model structs (no JSON): rectangles, a running-bond
-// wall, polygons of given shapes. Shared by tests/mesh and bench/bench_mesh.cpp.
+// wall, polygons of given shapes, the mesh controls of their blocks. Shared by tests/mesh,
+// tests/contact and bench/bench_mesh.cpp.
 #pragma once
 #include <string>
 
@@ -9,6 +10,22 @@ namespace femdem::testing {
 
 inline Polygon rectangle(double x0, double y0, double x1, double y1) {
   return {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
+}
+
+// Mesh control MaxSize: triangles with no edge longer than h [m] (mesh.h, build_mesh).
+inline MeshControl max_size(double h) {
+  MeshControl c;
+  c.kind = MeshControl::Kind::MaxSize;
+  c.max_size = h;
+  return c;
+}
+
+// Mesh control TargetTriangles: refined until the block has at least n triangles.
+inline MeshControl target_triangles(int n) {
+  MeshControl c;
+  c.kind = MeshControl::Kind::TargetTriangles;
+  c.target_triangles = n;
+  return c;
 }
 
 // A model with one material and one (dry) interface, and no blocks yet.

@@ -14,7 +14,9 @@ namespace {
 
 using testing::add_block;
 using testing::empty_model;
+using testing::max_size;
 using testing::rectangle;
+using testing::target_triangles;
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
@@ -26,20 +28,6 @@ const Polygon kTBrick{Vec2(0, 0), Vec2(0.22, 0), Vec2(0.22, 0.06), Vec2(0.11, 0.
 const Polygon kTriangle30{Vec2(0, 0), Vec2(1, 0), Vec2(1, std::tan(30 * kDeg))};
 // Slightly trapezoidal voussoir-like quadrilateral.
 const Polygon kVoussoir{Vec2(0, 0), Vec2(0.3, 0.05), Vec2(0.28, 0.5), Vec2(0.02, 0.45)};
-
-MeshControl max_size(double h) {
-  MeshControl c;
-  c.kind = MeshControl::Kind::MaxSize;
-  c.max_size = h;
-  return c;
-}
-
-MeshControl target(int n) {
-  MeshControl c;
-  c.kind = MeshControl::Kind::TargetTriangles;
-  c.target_triangles = n;
-  return c;
-}
 
 Mesh mesh_one(const Polygon& p, MeshControl c = {}) {
   Model m = empty_model();
@@ -117,7 +105,7 @@ TEST(BlockMesh, MaxSizeOfBrickHasExpectedBoundarySubdivision) {
 TEST(BlockMesh, TargetTrianglesReachesTheCount) {
   for (int n : {3, 17, 100, 400}) {
     for (const Polygon* p : {&kL, &kU, &kTBrick, &kVoussoir}) {
-      const Mesh mesh = mesh_one(*p, target(n));
+      const Mesh mesh = mesh_one(*p, target_triangles(n));
       EXPECT_GE(mesh.num_triangles(), n);
       // The first h of the sequence giving >= n triangles: at most (1/0.9)^2 = 1.23 times n
       // plus the boundary granularity, measured below 2 n for these shapes.
@@ -129,7 +117,7 @@ TEST(BlockMesh, TargetTrianglesReachesTheCount) {
     }
   }
   // A target below the ear-clipping count leaves the Minimal mesh.
-  EXPECT_EQ(mesh_one(kU, target(2)).num_triangles(), 6);
+  EXPECT_EQ(mesh_one(kU, target_triangles(2)).num_triangles(), 6);
 }
 
 TEST(BlockMesh, OutputIsDeterministic) {

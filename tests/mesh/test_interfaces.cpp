@@ -121,10 +121,7 @@ TEST(Interfaces, TJunctionParametersMatchHandValues) {
 TEST(Interfaces, RefinedWallInterfacesCoverTheSameJoints) {
   // Refinement changes the boundary edges but not the joints: same total length, and every
   // block pair of the minimal mesh still has segments.
-  MeshControl fine;
-  fine.kind = MeshControl::Kind::MaxSize;
-  fine.max_size = 0.023;
-  for (MeshControl c : {fine, MeshControl{MeshControl::Kind::TargetTriangles, 0.0, 37}}) {
+  for (MeshControl c : {testing::max_size(0.023), testing::target_triangles(37)}) {
     const Model model = running_bond_wall(4, 3, 0.22, 0.06, c);
     const Mesh mesh = build_mesh(model);
     testing::expect_valid_block_meshes(model, mesh);
@@ -147,9 +144,7 @@ TEST(Interfaces, EqualMaxSizeGivesMatchingNodesOnSharedEdges) {
   // Two stacked bricks of equal length with the same h: the shared edge is cut the same way
   // on both sides, so every segment is a whole edge facing a whole edge.
   Model m = empty_model();
-  MeshControl c;
-  c.kind = MeshControl::Kind::MaxSize;
-  c.max_size = 0.03;
+  const MeshControl c = testing::max_size(0.03);
   add_block(m, "low", rectangle(0, 0, 0.22, 0.06), c);
   add_block(m, "high", rectangle(0, 0.06, 0.22, 0.12), c);
   const Mesh mesh = build_mesh(m);

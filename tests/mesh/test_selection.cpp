@@ -121,10 +121,7 @@ TEST(SelectionOnMesh, TaggedEdgeOfARefinedBlockSelectsExactlyItsPieces) {
   // With max_size 0.3 the tagged top edge (length 1) becomes 4 boundary edges; an untagged
   // edge between two tagged ones is not picked even though its end nodes are.
   Model m = empty_model();
-  MeshControl c;
-  c.kind = MeshControl::Kind::MaxSize;
-  c.max_size = 0.3;
-  add_block(m, "b", {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0.5, 1), Vec2(0, 1)}, c);
+  add_block(m, "b", {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0.5, 1), Vec2(0, 1)}, testing::max_size(0.3));
   m.blocks[0].edge_tags = {{"load", {0, 2}}};  // bottom edge and right half of the top edge
   const Mesh mesh = build_mesh(m);
   Selector tag = of_kind(Selector::Kind::EdgeTag);
