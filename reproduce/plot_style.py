@@ -128,6 +128,14 @@ def save(fig, output_dir: str, stem: str) -> list[str]:
     return paths
 
 
+def save_listed(fig, output_dir: str, stem: str) -> list[str]:
+    """save(), then every path written on stdout (the runner keeps a script's stdout in its log)."""
+    paths = save(fig, output_dir, stem)
+    for p in paths:
+        print(p)
+    return paths
+
+
 def results_and_output_dir(doc: str, argv=None) -> tuple[dict, str]:
     """The command line of a plot script that draws from one results file,
     `--results {results} --output-dir {output_dir}`: the parsed results and the output dir."""

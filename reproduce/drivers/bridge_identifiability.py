@@ -53,8 +53,6 @@ For each reading:
 from __future__ import annotations
 
 import concurrent.futures as cf
-import copy
-import json
 import math
 import os
 import statistics
@@ -63,12 +61,12 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 
 import identifiability_analysis as ia  # noqa: E402
-from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
+from femdem_repro.driver_io import (  # noqa: E402
+    driver_arguments, parse_readings, read_json, work_directory, write_json, write_results)
 
 EXPERIMENT = "bridge_identifiability"
 NAMES = ("E", "nu", "rho")
@@ -108,8 +106,7 @@ class Runner:
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
             raise RuntimeError(f"{' '.join(cmd)}: {proc.stderr.strip()}")
-        with open(path, encoding="utf-8") as f:
-            m = json.load(f)
+        m = read_json(path)
         m.setdefault("contact", {})["enabled"] = contact
         m["output"]["csv"] = False
         m["output"]["vtk"] = False
@@ -118,13 +115,11 @@ class Runner:
             assert d["duration"] == SNAPSHOT["snapshot_time"] and d["time_step"] == SNAPSHOT["time_step"]
             assert m["materials"][0]["damping"]["viscous"] == SNAPSHOT["viscous_damping"]
             d["output_interval"] = 0.0
-        with open(path, "w", encoding="utf-8") as f:
-            json.dump(m, f)
+        write_json(path, m)
         return path
 
     def _one(self, model_path: str, p: dict, tag: str, allow_divergence: bool) -> list[float] | None:
-        with open(model_path, encoding="utf-8") as f:
-            m = json.load(f)
+        m = read_json(model_path)
         for k in NAMES:
             m["materials"][0][k] = p[k]
         path = os.path.join(self.work, f"{tag}.json")
@@ -133,8 +128,7 @@ class Runner:
         if self.reuse and _same_json(path, m) and os.path.exists(summary):
             proc = None  # --reuse: this exact model was run before (same work dir)
         else:
-            with open(path, "w", encoding="utf-8") as f:
-                json.dump(m, f)
+            write_json(path, m)
             if os.path.exists(summary):
                 os.remove(summary)
             t0 = time.monotonic()
@@ -142,8 +136,7 @@ class Runner:
                                   capture_output=True, text=True)
             self.walls.append(time.monotonic() - t0)
             self.count += 1
-        with open(summary, encoding="utf-8") as f:
-            s = json.load(f)
+        s = read_json(summary)
         if allow_divergence and not s.get("success") and "non-finite" in str(s.get("message")):
             return None  # the explicit step is unstable for this (E, rho): reported, not hidden
         if (proc is not None and proc.returncode != 0) or not s.get("success"):
@@ -159,8 +152,7 @@ class Runner:
 
 def _same_json(path: str, data) -> bool:
     try:
-        with open(path, encoding="utf-8") as f:
-            return json.load(f) == data
+        return read_json(path) == data
     except (OSError, ValueError):
         return False
 
@@ -272,13 +264,11 @@ def identify(femdem: str, work: str, tag: str, model: str, options: dict, sigma:
     out = os.path.join(work, f"identify_{tag}")
     t0 = time.monotonic()
     if not (reuse and _same_json(path, problem) and os.path.exists(os.path.join(out, "summary.json"))):
-        with open(path, "w", encoding="utf-8") as f:
-            json.dump(problem, f, indent=1)
+        write_json(path, problem, indent=1)
         proc = subprocess.run([femdem, "identify", path, "-o", out, "--quiet"], capture_output=True, text=True)
         if proc.returncode != 0:
             raise RuntimeError(f"femdem identify {path} (exit {proc.returncode}): {proc.stderr.strip()[-500:]}")
-    with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
-        s = json.load(f)
+    s = read_json(os.path.join(out, "summary.json"))
     s["driver_wall_s"] = time.monotonic() - t0
     return s
 
@@ -325,8 +315,7 @@ def clean_measurements(path: str) -> list[float]:
 
 
 def main() -> int:
-    ap = driver_arguments(EXPERIMENT, __doc__)
-    ap.add_argument("--femdem", default=os.path.join(ROOT, "build", "solver", "cli", "femdem"))
+    ap = driver_arguments(EXPERIMENT, __doc__, femdem=True)
     ap.add_argument("--e-columns", type=int, default=9, help="static landscape: values of E (odd)")
     ap.add_argument("--rho-points", type=int, default=161, help="static landscape: values of rho")
     ap.add_argument("--e-fine", type=int, default=97, help="static landscape: interpolated values of E")
@@ -345,8 +334,7 @@ def main() -> int:
         print(f"{EXPERIMENT}: --e-columns and --snapshot-grid must be odd (32 GPa in the middle)",
               file=sys.stderr)
         return 2
-    work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
-    os.makedirs(work, exist_ok=True)
+    work = work_directory(args.work_dir, EXPERIMENT)
     t_start = time.monotonic()
     run = Runner(args.femdem, work, args.jobs, reuse=args.reuse == "yes")
     readings = [r for r in READINGS if args.snapshot == "yes" or READINGS[r][1] == "static"]

@@ -49,7 +49,6 @@ E07=code_bounds` runs the code's).
 """
 from __future__ import annotations
 
-import json
 import os
 import resource
 import subprocess
@@ -57,11 +56,11 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 
-from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
+from femdem_repro.driver_io import (  # noqa: E402
+    driver_arguments, parse_readings, read_json, work_directory, write_json, write_results)
 import identify_runs as ir  # noqa: E402
 from bridge_identification_values import (GA_SEED, MC_SEED0, NAMES, NOISE_FRACTION,  # noqa: E402
                                           NOISE_SEED, TABLE3, authors_settings_values,
@@ -89,12 +88,10 @@ def build_model(femdem: str, variant: str, readings: dict, work: str) -> str:
 
 def without_contact(path: str, in_place: bool = False) -> str:
     """The model with contact detection off (bonded joints only)."""
-    with open(path, encoding="utf-8") as f:
-        m = json.load(f)
+    m = read_json(path)
     m.setdefault("contact", {})["enabled"] = False
     out = path if in_place else path.replace(".json", "_contact_off.json")
-    with open(out, "w", encoding="utf-8") as f:
-        json.dump(m, f)
+    write_json(out, m)
     return out
 
 
@@ -146,8 +143,7 @@ def series_of(run: dict, tag: str) -> dict:
 
 
 def main() -> int:
-    ap = driver_arguments(EXPERIMENT, __doc__)
-    ap.add_argument("--femdem", default=os.path.join(ROOT, "build", "solver", "cli", "femdem"))
+    ap = driver_arguments(EXPERIMENT, __doc__, femdem=True)
     ap.add_argument("--replicates", type=int, default=2, help="Monte-Carlo noise seeds per case")
     ap.add_argument("--generations", type=int, default=5, help="GA generation limit")
     ap.add_argument("--workers", type=int, default=2, help="identify processes run at once")
@@ -160,8 +156,7 @@ def main() -> int:
         print(f"{EXPERIMENT}: unsupported readings {unknown} (supported: {sorted(SUPPORTED)})",
               file=sys.stderr)
         return 2
-    work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
-    os.makedirs(work, exist_ok=True)
+    work = work_directory(args.work_dir, EXPERIMENT)
     problems: list[str] = []
     paper = paper_table3(problems)
     if problems:
@@ -198,14 +193,12 @@ def main() -> int:
             work, f"seed_{head}", args.reuse and os.path.exists(perf_path))}
         cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
         if runs[f"seed_{head}"]["reused"]:   # the figures measured when it ran
-            with open(perf_path, encoding="utf-8") as f:
-                perf = json.load(f)
+            perf = read_json(perf_path)
         else:
             perf = {"wall_s": runs[f"seed_{head}"]["wall_s"],
                     "cpu_s": (cpu1.ru_utime + cpu1.ru_stime) - (cpu0.ru_utime + cpu0.ru_stime),
                     "load_average": 0.5 * (load0 + os.getloadavg()[0])}
-            with open(perf_path, "w", encoding="utf-8") as f:
-                json.dump(perf, f)
+            write_json(perf_path, perf)
         print(f"{EXPERIMENT}: headline run {head}: {perf['wall_s']:.1f} s wall, "
               f"{perf['cpu_s']:.1f} s CPU, load average {perf['load_average']:.1f}",
               file=sys.stderr)

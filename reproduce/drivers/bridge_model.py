@@ -25,10 +25,10 @@ import xml.etree.ElementTree as ET
 from collections import Counter
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
+from femdem_repro.driver_io import (  # noqa: E402
+    driver_arguments, parse_readings, read_json, work_directory, write_results)
 
 EXPERIMENT = "bridge_model"
 
@@ -155,12 +155,10 @@ def run_femdem(command: list[str]) -> bool:
 
 
 def main() -> int:
-    ap = driver_arguments(EXPERIMENT, __doc__)
-    ap.add_argument("--femdem", default=os.path.join(ROOT, "build", "solver", "cli", "femdem"))
+    ap = driver_arguments(EXPERIMENT, __doc__, femdem=True)
     args = ap.parse_args()
     readings = parse_readings(args.reading)
-    work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
-    os.makedirs(work, exist_ok=True)
+    work = work_directory(args.work_dir, EXPERIMENT)
     model_path = os.path.join(work, "bridge.json")
     cmd = [args.femdem, "build", "bridge", "-o", model_path]
     if readings.get("E12") == "authors_input":
@@ -168,8 +166,7 @@ def main() -> int:
     for c in (cmd, [args.femdem, "run", model_path, "-o", os.path.join(work, "run"), "--quiet"]):
         if not run_femdem(c):
             return 1
-    with open(model_path, encoding="utf-8") as f:
-        model = json.load(f)
+    model = read_json(model_path)
     points, tris, tri_block = read_vtu(os.path.join(work, "run", "vtk", "frame_000000.vtu"))
     values = {k: float(v) for k, v in measure(model, points, tris, tri_block).items()}
     values.update(table2_values(model))
@@ -180,8 +177,7 @@ def main() -> int:
                            "--joint-params", "authors", "--analysis", "dynamic", "--vtk", "no",
                            "-o", authors_path] + extra):
             return 1
-        with open(authors_path, encoding="utf-8") as f:
-            authors[tag] = json.load(f)
+        authors[tag] = read_json(authors_path)
     values.update({k: float(v) for k, v in authors_values(
         authors["input"], authors["snapshot"]["analysis"]["duration"]).items()})
     mesh_path = os.path.join(work, "mesh.json")

@@ -41,17 +41,16 @@ The paper-claim checks on these results are in reproduce/checks/bridge_parametri
 from __future__ import annotations
 
 import copy
-import json
 import os
 import subprocess
 import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
+from femdem_repro.driver_io import (  # noqa: E402
+    driver_arguments, parse_readings, read_json, work_directory, write_json, write_results)
 
 EXPERIMENT = "bridge_parametric"
 N_TOP = 40  # control points top01..top40 come first (paper Section 3.2, Figure 3)
@@ -105,8 +104,7 @@ def run_case(femdem: str, model: dict, work: str, tag: str) -> dict:
     raises RuntimeError when femdem finds no equilibrium."""
     path = os.path.join(work, f"{tag}.json")
     out = os.path.join(work, tag)
-    with open(path, "w", encoding="utf-8") as f:
-        json.dump(model, f)
+    write_json(path, model)
     t0 = time.monotonic()
     proc = subprocess.run([femdem, "run", path, "-o", out, "--quiet"], capture_output=True,
                           text=True)
@@ -115,8 +113,7 @@ def run_case(femdem: str, model: dict, work: str, tag: str) -> dict:
     if proc.returncode != 0 or not os.path.exists(summary_path):
         raise RuntimeError(f"femdem run {path} failed (exit {proc.returncode}): "
                            f"{proc.stderr.strip()[-500:]}")
-    with open(summary_path, encoding="utf-8") as f:
-        s = json.load(f)
+    s = read_json(summary_path)
     if not s.get("success"):
         raise RuntimeError(f"femdem run {path}: {s.get('message')}")
     return {"uy": [c["uy"] for c in s["control_points"]],
@@ -141,8 +138,7 @@ def run_with_fallback(femdem: str, model: dict, work: str, tag: str) -> dict:
 
 
 def main() -> int:
-    ap = driver_arguments(EXPERIMENT, __doc__)
-    ap.add_argument("--femdem", default=os.path.join(ROOT, "build", "solver", "cli", "femdem"))
+    ap = driver_arguments(EXPERIMENT, __doc__, femdem=True)
     args = ap.parse_args()
     readings = parse_readings(args.reading)
     unknown = {k: v for k, v in readings.items()
@@ -151,8 +147,7 @@ def main() -> int:
         print(f"{EXPERIMENT}: unsupported readings {unknown} (this driver is static: "
               "A12=authors_snapshot is not available here)", file=sys.stderr)
         return 2
-    work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
-    os.makedirs(work, exist_ok=True)
+    work = work_directory(args.work_dir, EXPERIMENT)
     t_start = time.monotonic()
 
     base_path = os.path.join(work, "bridge.json")
@@ -161,8 +156,7 @@ def main() -> int:
     if proc.returncode != 0:
         print(f"{EXPERIMENT}: femdem build failed: {proc.stderr.strip()}", file=sys.stderr)
         return 1
-    with open(base_path, encoding="utf-8") as f:
-        base = json.load(f)
+    base = read_json(base_path)
     cps = base["output"]["control_points"]
     top_x = [cp["point"][0] for cp in cps[:N_TOP]]
     if [cp["name"] for cp in cps[:N_TOP]] != [f"top{i:02d}" for i in range(1, N_TOP + 1)]:

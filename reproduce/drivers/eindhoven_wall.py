@@ -49,7 +49,6 @@ import time
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 
 from femdem_repro.driver_io import driver_arguments, parse_readings, write_results  # noqa: E402
@@ -263,8 +262,7 @@ def penalty_sensitivity(femdem, work, mesh_size, duration, alpha, factors, base,
 
 
 def main() -> int:
-    ap = driver_arguments(EXPERIMENT, __doc__)
-    ap.add_argument("--femdem", default=os.path.join(ROOT, "build", "solver", "cli", "femdem"))
+    ap = driver_arguments(EXPERIMENT, __doc__, femdem=True)
     ap.add_argument("--duration", type=float, default=None,
                     help="simulated time of the loading [s] (quick 0.5, full 2)")
     ap.add_argument("--mesh-size", type=float, default=None,

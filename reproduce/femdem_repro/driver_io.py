@@ -1,9 +1,12 @@
-"""Helpers for Python drivers: the common command line and writing the results file.
+"""Helpers for Python drivers: the common command line and writing the results file; and the
+command line of the figure scripts (reproduce/plots), matplotlib-free so that a script checks
+its inputs before it imports plot_style.
 
 A driver need not be Python (any command writing results/<experiment>.json per
 reproduce/README.md will do); Python drivers use these to stay uniform:
 
-    args = driver_arguments("bridge_identification", __doc__).parse_args()
+    args = driver_arguments("bridge_identification", __doc__, femdem=True).parse_args()
+    work = work_directory(args.work_dir, "bridge_identification")
     ...
     write_results(args.results, "bridge_identification", args.mode, values, ...)
 """
@@ -18,16 +21,47 @@ import sys
 from .results import FORMAT, VERSION, validate_results
 
 READING_RE = re.compile(r"^([EA]\d\d)=([A-Za-z0-9_:.+-]+)$")
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BUILT_FEMDEM = os.path.join(ROOT, "build", "solver", "cli", "femdem")  # `make build`'s CLI
 
 
-def driver_arguments(experiment: str, doc: str | None) -> argparse.ArgumentParser:
+def driver_arguments(experiment: str, doc: str | None, femdem: bool = False) -> argparse.ArgumentParser:
+    """The common command line; femdem: also `--femdem PATH`, the CLI (default: the build tree's)."""
     ap = argparse.ArgumentParser(description=(doc or experiment).strip().split("\n\n")[0])
     ap.add_argument("--results", required=True, help="results file to write (JSON)")
     ap.add_argument("--mode", choices=("quick", "full"), default="quick")
     ap.add_argument("--work-dir", default=None, help="scratch directory")
     ap.add_argument("--reading", action="append", default=[], metavar="ID=NAME",
                     help="run a non-default reading of an errata record (repeatable)")
+    if femdem:
+        ap.add_argument("--femdem", default=BUILT_FEMDEM)
     return ap
+
+
+def figure_arguments(doc: str, *inputs: str) -> argparse.ArgumentParser:
+    """A figure script's command line: the required inputs (e.g. "--results"), `--output-dir`
+    and `--stem` (the figure is written as <output-dir>/<stem>.png and .pdf)."""
+    ap = argparse.ArgumentParser(description=doc.split("\n\n")[0])
+    for name in inputs + ("--output-dir", "--stem"):
+        ap.add_argument(name, required=True)
+    return ap
+
+
+def work_directory(work_dir: str | None, experiment: str) -> str:
+    """The scratch directory (default reproduce/output/work/<experiment>), created."""
+    work = work_dir or os.path.join(ROOT, "reproduce", "output", "work", experiment)
+    os.makedirs(work, exist_ok=True)
+    return work
+
+
+def read_json(path: str):
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def write_json(path: str, data, indent: int | None = None) -> None:
+    with open(path, "w", encoding="utf-8") as f:
+        json.dump(data, f, indent=indent)
 
 
 def parse_readings(items: list[str]) -> dict[str, str]:

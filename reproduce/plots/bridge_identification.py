@@ -15,8 +15,6 @@ from reference_data (fig8.convergence_generation). The paper's own curves carry 
 """
 from __future__ import annotations
 
-import argparse
-import json
 import os
 import sys
 
@@ -24,18 +22,16 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
+from femdem_repro.driver_io import figure_arguments, read_json  # noqa: E402
+
 NEEDS = {6: ("fig6_true", "fig6_noisy", "fig6_identified"), 8: ("fig8_best", "fig8_mean")}
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--results", required=True)
-    ap.add_argument("--output-dir", required=True)
-    ap.add_argument("--stem", required=True)
+    ap = figure_arguments(__doc__, "--results")
     ap.add_argument("--figure", type=int, choices=sorted(NEEDS), required=True)
     args = ap.parse_args(argv)
-    with open(args.results, encoding="utf-8") as f:
-        series = json.load(f).get("series", {})
+    series = read_json(args.results).get("series", {})
     missing = [k for k in NEEDS[args.figure] if k not in series]
     if missing:
         print(f"bridge_identification plot: no series {missing} in {args.results}",
@@ -74,8 +70,7 @@ def main(argv=None) -> int:
         ps.paper_line(ax, r.value, "x", label=f"paper: converged around generation {r.printed}")
         ps.label_axes(ax, ("generation", "-"), (b.get("y_label", "f_v"), "-"))
         ps.finish(ax, outside=True)
-    for path in ps.save(fig, args.output_dir, args.stem):
-        print(path)
+    ps.save_listed(fig, args.output_dir, args.stem)
     return 0
 
 

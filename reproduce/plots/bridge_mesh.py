@@ -12,13 +12,13 @@ is offset where two control points share a position, one on each brick).
 """
 from __future__ import annotations
 
-import argparse
-import json
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
+
+from femdem_repro.driver_io import figure_arguments, read_json  # noqa: E402
 
 
 def selected(where: dict, x: float, y: float, tol: float = 1e-9) -> bool:
@@ -28,17 +28,13 @@ def selected(where: dict, x: float, y: float, tol: float = 1e-9) -> bool:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--work-dir", required=True)
-    ap.add_argument("--output-dir", required=True)
-    ap.add_argument("--stem", required=True)
+    ap = figure_arguments(__doc__, "--work-dir")
     args = ap.parse_args(argv)
     path = os.path.join(args.work_dir, "mesh.json")
     if not os.path.exists(path):
         print(f"bridge_mesh: {path} missing (run the bridge_model driver)", file=sys.stderr)
         return 2
-    with open(path, encoding="utf-8") as f:
-        d = json.load(f)
+    d = read_json(path)
 
     import plot_style as ps  # matplotlib only once the inputs are known good
     import matplotlib.tri as mtri
@@ -87,8 +83,7 @@ def main(argv=None) -> int:
     ps.label_axes(ax, ("x", "m"), ("y", "m"))
     ax.set_title("Bridge: blocks, mesh, supports and control nodes (cf. paper Figure 3)")
     ps.finish(ax, outside=True)
-    for p in ps.save(fig, args.output_dir, args.stem):
-        print(p)
+    ps.save_listed(fig, args.output_dir, args.stem)
     return 0
 
 

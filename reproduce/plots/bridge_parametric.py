@@ -15,13 +15,13 @@ one on each brick, as in the paper's Figure 3).
 """
 from __future__ import annotations
 
-import argparse
-import json
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
+
+from femdem_repro.driver_io import figure_arguments, read_json  # noqa: E402
 
 PANEL = {"E": "a) Young modulus E", "nu": "b) Poisson ratio nu",
          "pn": "c) normal penalty p_n", "pt": "d) tangential penalty p_t",
@@ -29,14 +29,10 @@ PANEL = {"E": "a) Young modulus E", "nu": "b) Poisson ratio nu",
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--results", required=True)
-    ap.add_argument("--output-dir", required=True)
-    ap.add_argument("--stem", required=True)
+    ap = figure_arguments(__doc__, "--results")
     ap.add_argument("--parameters", nargs="+", required=True, choices=sorted(PANEL))
     args = ap.parse_args(argv)
-    with open(args.results, encoding="utf-8") as f:
-        series = json.load(f).get("series", {})
+    series = read_json(args.results).get("series", {})
     groups = {p: [series[k] for k in sorted(series, key=lambda k: int(k.rsplit("_", 1)[1]))
                   if k.rsplit("_", 1)[0] == p] for p in args.parameters}
     empty = [p for p, g in groups.items() if not g]
@@ -57,8 +53,7 @@ def main(argv=None) -> int:
         ax.set_title(PANEL[p])
         ps.finish(ax, outside=True)
     fig.tight_layout()
-    for path in ps.save(fig, args.output_dir, args.stem):
-        print(path)
+    ps.save_listed(fig, args.output_dir, args.stem)
     return 0
 
 
