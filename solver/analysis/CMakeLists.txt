@@ -5,4 +5,5 @@ target_sources(femdem_solver PRIVATE
   femdem_forward_model.cpp
   loads.cpp
   simulation.cpp
+  static_relaxation.cpp
   static_solver.cpp)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "analysis/assembler.h"
 #include "analysis/dof_map.h"
 #include "analysis/loads.h"
+#include "analysis/static_relaxation.h"
 
 namespace femdem {
 
@@ -269,6 +271,54 @@ bool StaticSolver::newton(double t, Eigen::VectorXd& u, int& iterations, double&
   return false;
 }
 
+bool StaticSolver::relax_then_newton(double t, Eigen::VectorXd& u, StaticResult& result, double& rel) {
+  static const bool trace = std::getenv("FEMDEM_NEWTON_TRACE") != nullptr;
+  // Fictitious masses (static_relaxation.h): Gerschgorin row sums of |K_red| at the start,
+  // bounded above through the triplets (|sum| <= sum of ||), floored for rows without stiffness.
+  residual(t, u, true);
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(dofs_.num_equations());
+  const std::vector<int>& eq = dofs_.equations();
+  for (const Eigen::Triplet<double>& k : triplets_) {
+    const int i = eq[k.row()], j = eq[k.col()];
+    if (i >= 0 && j >= 0) mass[i] += std::abs(k.value());
+  }
+  const double floor = 1e-12 * (mass.size() > 0 ? mass.maxCoeff() : 1.0);
+  mass = mass.cwiseMax(floor);
+  const KineticDamping::Residual res = [&](const Eigen::VectorXd& v, Eigen::VectorXd& r) {
+    Residual rr = residual(t, v, false);
+    r = std::move(rr.reduced);
+    return rr.reference > 0 ? rr.norm / rr.reference : (rr.norm == 0 ? 0.0 : INFINITY);
+  };
+  const KineticDamping::AddStep add = [&](const Eigen::VectorXd& dv, Eigen::VectorXd& v) { dofs_.expand_add(dv, v); };
+  ++result.relaxation_attempts;
+  char buf[200];
+  double target = kRelaxationStartTarget;
+  int budget = kRelaxationIterations;
+  for (int round = 0; round < kRelaxationRounds; ++round, target *= 0.1) {
+    const KineticDamping::Outcome o = KineticDamping::relax(res, add, mass, u, target, budget);
+    result.relaxation_iterations += o.iterations;
+    budget -= o.iterations;
+    if (trace)
+      std::fprintf(stderr, "relaxation t=%.6g target %.1e: %d iterations, %d resets, %d mass doublings, |r|/ref=%.3e\n",
+                   t, target, o.iterations, o.resets, o.mass_doublings, o.relative_residual);
+    if (!o.reached) {
+      std::snprintf(buf, sizeof buf, "dynamic relaxation reached a relative residual of %.3g only, not %.1e, in %d iterations%s",
+                    o.relative_residual, target, o.iterations,
+                    o.stagnated ? " (no progress: the unbalanced force persists while the structure moves, a mechanism)" : "");
+      newton_failure_ = buf;
+      return false;
+    }
+    Eigen::VectorXd v = u;
+    if (newton(t, v, result.iterations, rel)) {
+      u = std::move(v);
+      ++result.relaxation_successes;
+      return true;
+    }
+  }
+  newton_failure_ = "Newton failed from every relaxed state (last: " + newton_failure_ + ")";
+  return false;
+}
+
 StaticResult StaticSolver::solve(Eigen::VectorXd& u, const std::function<void(double, const Eigen::VectorXd&)>& on_step) {
   StaticResult result;
   const int n_steps = std::max(1, settings_.load_steps);
@@ -283,7 +333,17 @@ StaticResult StaticSolver::solve(Eigen::VectorXd& u, const std::function<void(do
     dofs_.apply_prescribed(t_next, u_trial);
     assembler_.update_contacts(u_trial);
     double rel = 0.0;
-    if (newton(t_next, u_trial, result.iterations, rel)) {
+    const Eigen::VectorXd u_start = u_trial;
+    bool converged = newton(t_next, u_trial, result.iterations, rel);
+    if (!converged) {
+      // Plain Newton failed: dynamic relaxation from the step's start, then Newton
+      // (static_relaxation.h). Steps that converge above never get here: unchanged.
+      const std::string plain_failure = newton_failure_;
+      u_trial = u_start;
+      converged = relax_then_newton(t_next, u_trial, result, rel);
+      if (!converged) newton_failure_ = plain_failure + "; relaxation fallback: " + newton_failure_;
+    }
+    if (converged) {
       assembler_.commit();
       u = std::move(u_trial);
       t = t_next;
@@ -315,6 +375,11 @@ StaticResult StaticSolver::solve(Eigen::VectorXd& u, const std::function<void(do
   std::snprintf(buf, sizeof buf, "equilibrium at pseudo-time 1 in %d steps, %d Newton iterations, relative residual %.3g",
                 result.steps, result.iterations, result.relative_residual);
   result.message = buf;
+  if (result.relaxation_successes > 0) {
+    std::snprintf(buf, sizeof buf, " (%d steps by the relaxation fallback, %d relaxation iterations)",
+                  result.relaxation_successes, result.relaxation_iterations);
+    result.message += buf;
+  }
   return result;
 }
 

@@ -8,7 +8,11 @@
 // solved by sparse LDL^T while the tangent is symmetric (elastic and sticking interfaces) and
 // by sparse LU once sliding friction or damage make it unsymmetric.
 // Converged when ||r|| <= tol * max(||T^T f_ext||, ||reactions||) (relative force residual).
-// A step that does not converge within max_iterations is bisected (max_step_cuts times);
+// A step where Newton fails (cycling between the stick/slip and open/closed branches of dry or
+// broken joints, or a singular tangent) is retried by dynamic relaxation with kinetic damping
+// from the step's start to a loose residual, then Newton again (static_relaxation.h); steps
+// that Newton solves never reach this fallback, so their results and iterations are unchanged.
+// A step that does not converge even so is bisected (max_step_cuts times);
 // when even the smallest step fails, the solver reports that no equilibrium was found — the
 // structure collapses (or needs dynamics) at that load level.
 #pragma once
@@ -34,6 +38,10 @@ struct StaticResult {
   int iterations = 0;         // Newton iterations over all steps
   int step_cuts = 0;
   double relative_residual = 0.0;  // of the last converged state
+  // Dynamic-relaxation fallback (static_relaxation.h), tried when plain Newton fails at a step.
+  int relaxation_attempts = 0;
+  int relaxation_successes = 0;
+  int relaxation_iterations = 0;
   std::string message;        // why it stopped, in words
 };
 
@@ -61,6 +69,16 @@ class StaticSolver {
   };
   Residual residual(double t, const Eigen::VectorXd& u, bool with_tangent);
   bool newton(double t, Eigen::VectorXd& u, int& iterations, double& rel_residual);
+  // Fallback after a Newton failure: dynamic relaxation from u to a loose residual, then
+  // Newton from there. Relative-residual targets 1e-3, 1e-4, ... (kRelaxationRounds of them):
+  // Newton is tried from each relaxed state in turn (measured on the dry wall: Newton starts
+  // converging from 1e-5, docs/mechanics.md Section 7). kRelaxationIterations bounds the
+  // relaxation iterations of one attempt, all targets together (the wall needs 200-900 per
+  // target): a step without equilibrium costs at most that many force evaluations more.
+  bool relax_then_newton(double t, Eigen::VectorXd& u, StaticResult& result, double& rel_residual);
+  static constexpr double kRelaxationStartTarget = 1e-3;
+  static constexpr int kRelaxationRounds = 4;
+  static constexpr int kRelaxationIterations = 20000;
   // Why the last newton() call failed, in words (non-finite residual, singular tangent, or the
   // residual not reaching the tolerance, with the smallest value it reached and the iteration).
   std::string newton_failure_;
