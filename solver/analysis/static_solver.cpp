@@ -210,7 +210,8 @@ bool StaticSolver::newton(double t, Eigen::VectorXd& u, int& iterations, double&
   double smallest = INFINITY;
   int smallest_at = 0;
   char buf[200];
-  for (int it = 0; it <= settings_.max_iterations; ++it) {
+  const int max_iterations = iteration_cap_ > 0 ? iteration_cap_ : settings_.max_iterations;
+  for (int it = 0; it <= max_iterations; ++it) {
     rel_residual = r.reference > 0 ? r.norm / r.reference : (r.norm == 0 ? 0.0 : INFINITY);
     if (trace) std::fprintf(stderr, "newton t=%.6g it=%d |r|/ref=%.3e\n", t, it, rel_residual);
     if (!std::isfinite(rel_residual)) {
@@ -224,7 +225,7 @@ bool StaticSolver::newton(double t, Eigen::VectorXd& u, int& iterations, double&
       smallest = rel_residual;
       smallest_at = it;
     }
-    if (it == settings_.max_iterations) {
+    if (it == max_iterations) {
       // A residual that came close and then rose again is the signature of Newton cycling
       // between contact or friction states (stick/slip, open/closed), not of a missing solution.
       std::snprintf(buf, sizeof buf,
@@ -309,7 +310,12 @@ bool StaticSolver::relax_then_newton(double t, Eigen::VectorXd& u, StaticResult&
       return false;
     }
     Eigen::VectorXd v = u;
-    if (newton(t, v, result.iterations, rel)) {
+    // From a relaxed state Newton converges fast or cycles again: a short try, except from the
+    // last (tightest) target.
+    iteration_cap_ = round + 1 < kRelaxationRounds ? std::min(settings_.max_iterations, kPlainIterationsAfterFallback) : 0;
+    const bool solved = newton(t, v, result.iterations, rel);
+    iteration_cap_ = 0;
+    if (solved) {
       u = std::move(v);
       ++result.relaxation_successes;
       return true;
@@ -334,7 +340,12 @@ StaticResult StaticSolver::solve(Eigen::VectorXd& u, const std::function<void(do
     assembler_.update_contacts(u_trial);
     double rel = 0.0;
     const Eigen::VectorXd u_start = u_trial;
+    // Once the fallback has been needed, plain Newton gets kPlainIterationsAfterFallback
+    // iterations only: on the dry wall its converging steps take 2-6, its failing ones cycle for
+    // all they are given, and those cycles were 2/3 of the run's factorizations.
+    iteration_cap_ = result.relaxation_successes > 0 ? std::min(settings_.max_iterations, kPlainIterationsAfterFallback) : 0;
     bool converged = newton(t_next, u_trial, result.iterations, rel);
+    iteration_cap_ = 0;
     if (!converged) {
       // Plain Newton failed: dynamic relaxation from the step's start, then Newton
       // (static_relaxation.h). Steps that converge above never get here: unchanged.

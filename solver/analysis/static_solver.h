@@ -75,10 +75,15 @@ class StaticSolver {
   // converging from 1e-5, docs/mechanics.md Section 7). kRelaxationIterations bounds the
   // relaxation iterations of one attempt, all targets together (the wall needs 200-900 per
   // target): a step without equilibrium costs at most that many force evaluations more.
+  // kPlainIterationsAfterFallback: Newton's iterations once a run has needed the fallback, and
+  // from the relaxed states but the last (docs/mechanics.md Section 7: a failing Newton cycles
+  // for all the iterations it is given).
   bool relax_then_newton(double t, Eigen::VectorXd& u, StaticResult& result, double& rel_residual);
   static constexpr double kRelaxationStartTarget = 1e-3;
   static constexpr int kRelaxationRounds = 4;
   static constexpr int kRelaxationIterations = 20000;
+  static constexpr int kPlainIterationsAfterFallback = 10;
+  int iteration_cap_ = 0;  // > 0: Newton iterations allowed in the next newton() call
   // Why the last newton() call failed, in words (non-finite residual, singular tangent, or the
   // residual not reaching the tolerance, with the smallest value it reached and the iteration).
   std::string newton_failure_;

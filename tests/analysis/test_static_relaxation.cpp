@@ -48,5 +48,31 @@ TEST(StaticRelaxation, DryWallReachesTheFullBeamDisplacement) {
   EXPECT_LE(fx, o.mu * (fy + weight) + slack);
 }
 
+// The full-size TU Eindhoven wall (80 blocks, 601 equations) to 0.3 mm of beam displacement,
+// past the 0.24 mm where plain Newton started failing (before the fallback: t = 1 only after
+// 88 steps of bisection, 52 s CPU, in 10 load steps). Now no step cut, and the equilibrium
+// does not depend on the step size: 10 and 20 load steps give the same beam force.
+TEST(StaticRelaxation, FullDryWallPastThePlainNewtonLimitIsStepSizeIndependent) {
+  double fx[2] = {0.0, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    builders::WallOptions o;
+    o.reading = builders::WallOptions::Reading::TuEindhoven;
+    o.max_displacement = 3e-4;
+    o.load_steps = 10 * (k + 1);
+    o.vtk = false;
+    Simulation sim(read_model_json(builders::to_model_json(builders::build_wall_model(o, "test")), "wall.json"));
+    const RunResult r = run(sim, nullptr);
+    ASSERT_TRUE(r.success) << r.message;
+    EXPECT_EQ(r.steps, o.load_steps);  // no step cut
+    EXPECT_NE(r.message.find("by the relaxation fallback"), std::string::npos) << r.message;
+    for (const History& h : r.histories)
+      if (h.name == "beam_reactions") fx[k] = h.rows.back()[3];
+  }
+  ASSERT_GT(std::abs(fx[0]), 0.0);
+  // Friction makes the solution path-dependent, weakly before any sliding: measured 1.3e-5
+  // relative between 10 and 20 steps (and 1e-5 against 88 bisected steps before the fallback).
+  EXPECT_NEAR(fx[0], fx[1], 1e-4 * std::abs(fx[1]));
+}
+
 }  // namespace
 }  // namespace femdem
