@@ -6,4 +6,5 @@ target_sources(femdem_solver PRIVATE
   loads.cpp
   simulation.cpp
   static_relaxation.cpp
+  state_admissibility.cpp
   static_solver.cpp)

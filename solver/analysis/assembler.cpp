@@ -224,6 +224,7 @@ Assembler::~Assembler() = default;
 
 int Assembler::num_full_dofs() const { return static_cast<int>(impl_->X.size()); }
 const std::vector<double>& Assembler::nodal_mass() const { return impl_->mass; }
+const Mesh& Assembler::mesh() const { return impl_->mesh; }
 
 void Assembler::internal_force(const Eigen::VectorXd& u, const Eigen::VectorXd* v, Eigen::VectorXd& f,
                                std::vector<Eigen::Triplet<double>>* K) {

@@ -37,6 +37,7 @@ class Assembler {
 
   int num_full_dofs() const;
   const std::vector<double>& nodal_mass() const;  // lumped mass per node [kg]
+  const Mesh& mesh() const;                        // the mesh it was built on
 
   // Internal force (full dof vector) at displacement u. v (may be null) adds the material's
   // viscous (Kelvin-Voigt) damping stresses. When K is non-null, the tangent dF/du is appended

@@ -15,6 +15,7 @@
 #include "analysis/assembler.h"
 #include "analysis/dof_map.h"
 #include "analysis/loads.h"
+#include "analysis/state_admissibility.h"
 #include "analysis/static_relaxation.h"
 
 namespace femdem {
@@ -220,7 +221,15 @@ bool StaticSolver::newton(double t, Eigen::VectorXd& u, int& iterations, double&
       newton_failure_ = buf;
       return false;
     }
-    if (rel_residual <= settings_.tolerance || dofs_.num_equations() == 0) return true;
+    if (rel_residual <= settings_.tolerance || dofs_.num_equations() == 0) {
+      // A small residual at an unphysical state (inverted elements, a block flung beyond the
+      // model) is not an equilibrium: state_admissibility.h.
+      const std::string why = inadmissible_state_reason(assembler_.mesh(), u);
+      if (why.empty()) return true;
+      if (trace) std::fprintf(stderr, "newton: converged to an inadmissible state: %s\n", why.c_str());
+      newton_failure_ = "Newton converged to an inadmissible state (" + why + ")";
+      return false;
+    }
     if (rel_residual < smallest) {
       smallest = rel_residual;
       smallest_at = it;

@@ -12,4 +12,5 @@ femdem_add_gtest(NAME test_analysis_verification LABEL verification SOURCES
   test_static_relaxation.cpp)
 femdem_add_gtest(NAME test_analysis_unit LABEL unit SOURCES
   test_forward_model_snapshot.cpp
-  test_kinetic_damping.cpp)
+  test_kinetic_damping.cpp
+  test_state_admissibility.cpp)

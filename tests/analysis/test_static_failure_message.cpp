@@ -127,6 +127,11 @@ TEST(StaticFailureMessage, JustAboveTheTippingForceNoEquilibriumIsReported) {
     ASSERT_FALSE(r.success) << f << ": " << r.message;
     EXPECT_NE(r.message.find("no static equilibrium found"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("relaxation fallback:"), std::string::npos) << r.message;
+    // No step may end at an unphysical state: before the admissibility check
+    // (analysis/state_admissibility.h) Newton accepted one at pseudo-time 0.00195 with the
+    // block flung 6e17 m (relative residual 8e-9). The last converged state is kept in r.u;
+    // 1 m = twice the block's size, far above any static displacement of this model.
+    EXPECT_LT(r.u.cwiseAbs().maxCoeff(), 1.0) << f;
   }
 }
 
