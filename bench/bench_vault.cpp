@@ -7,6 +7,9 @@
 //  VaultConditionCollapse: row 1 with dry joints (c = f_t = 0), which collapses: shows what the
 //    early exit at E_c >= 100 J saves.
 //  VaultIndividual: one GA individual = the six conditions and Eq. 4.
+//  VaultIndividualAllSix/<p_n>: one individual in the all-six reading (errata A18: 0.26 m
+//    triangles, damping 1 1/s) at p_n = 11.93 (0) or 596.3 GN/m (1), Table 6's bounds: the cost
+//    of the GA in that reading (the joints set the step at the upper bound).
 // CPU time is the figure to read on a loaded machine (the real time includes waiting for a core).
 // Run with --benchmark_repetitions=5 and read the medians (scripts/run_benchmarks.sh).
 #include <benchmark/benchmark.h>
@@ -58,6 +61,16 @@ void VaultIndividual(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(vault_fitness(x, rows, s));
 }
 BENCHMARK(VaultIndividual)->Unit(benchmark::kMillisecond);
+
+void VaultIndividualAllSix(benchmark::State& state) {
+  const VaultRunSettings s = allsix_run_settings();
+  const auto rows = table5_conditions(Table5Reading::Adopted);
+  VaultParameters p = allsix_parameters();
+  if (state.range(0) != 0) p.pn = 596.3e9;  // Table 6's upper bound [N/m^3]
+  const std::vector<double> x = parameters_to_ga(p);
+  for (auto _ : state) benchmark::DoNotOptimize(vault_fitness(x, rows, s));
+}
+BENCHMARK(VaultIndividualAllSix)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -6,14 +6,18 @@ reproduce/manifest.json: the figure itself is drawn by reproduce/plots/flowchart
 checks that the description is valid and that every step's `code` reference (`file: function`
 with the file relative to solver/, or a bare name looked up in the `describes` file) names an
 existing file containing that name, so that a step whose code is renamed or removed is reported
-instead of drawn.
+instead of drawn. A step may also list the command-line `options` that change it (e.g. the vault's
+`--stress-average`, `--stability-rule` and the early exits `--collapse-energy`,
+`--early-exit-on-crack`): each must be named in the step's text and be registered (as the quoted
+name without the dashes) in the description's `options_in` file (relative to the repository), so
+the figure names every reading the code can run.
 
     /usr/bin/python3 reproduce/drivers/flow_description.py --results out.json --mode quick \
         --description solver/identification/bridge_objective.flow.json --key fig7
 
 Values (no reference rows; listed by the report): <key>.steps, <key>.decisions,
 <key>.code_references (steps with a valid reference), <key>.code_references_missing (steps
-without one).
+without one), <key>.options (options named by the steps).
 Exit code 1 (no results) when the description is invalid or a reference is missing.
 """
 from __future__ import annotations
@@ -66,7 +70,27 @@ def check_description(desc: dict, root: str = ROOT) -> tuple[list[str], int]:
                 problems.append(f"step '{step['id']}': '{name}' not in {shown}")
                 continue
         found += 1
+    problems += check_options(desc, root)
     return problems, found
+
+
+def check_options(desc: dict, root: str = ROOT) -> list[str]:
+    """Problems with the steps' `options` (see the module docstring); [] when none are listed."""
+    listed = [(s, o) for s in desc.get("steps", []) for o in s.get("options", [])]
+    if not listed:
+        return []
+    path = os.path.join(root, desc.get("options_in", ""))
+    if not desc.get("options_in") or not os.path.isfile(path):
+        return [f"options_in: no file '{desc.get('options_in')}' (needed by the steps' options)"]
+    with open(path, encoding="utf-8") as f:
+        code = f.read()
+    problems = []
+    for step, o in listed:
+        if not o.startswith("--") or f'"{o[2:]}"' not in code:
+            problems.append(f"step '{step.get('id')}': option '{o}' is not registered in {desc['options_in']}")
+        elif o not in step.get("text", ""):
+            problems.append(f"step '{step.get('id')}': option '{o}' is not named in its text")
+    return problems
 
 
 def main() -> int:
@@ -87,7 +111,8 @@ def main() -> int:
     values = {f"{args.key}.steps": float(len(steps)),
               f"{args.key}.decisions": float(sum(s["kind"] == "decision" for s in steps)),
               f"{args.key}.code_references": float(found),
-              f"{args.key}.code_references_missing": float(len(steps) - found)}
+              f"{args.key}.code_references_missing": float(len(steps) - found),
+              f"{args.key}.options": float(sum(len(s.get("options", [])) for s in steps))}
     write_results(args.results, args.experiment, args.mode, values,
                   provenance={"description": args.description, "describes": desc["describes"]})
     return 0

@@ -30,21 +30,14 @@ from __future__ import annotations
 
 import json
 import os
-import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.dirname(HERE))
-
+from vault_common import ROOT, TABLE5_REQUIRED as READINGS, conditions_met, run_json  # puts reproduce/ on sys.path
 from femdem_repro.driver_io import driver_arguments, write_results  # noqa: E402
 
 EXPERIMENT = "vault_condition_map"
-
-# Required fulfil flags of Table 5 (errata E01, E02; solver/vault/vault_conditions.cpp).
-READINGS = {"adopted": [0, 0, 1, 0, 1, 0], "text": [0, 0, 1, 0, 1, 1], "as_printed": [0, 0, 1, 1, 0, 0]}
 
 FINE = ["--mesh", "max-size", "--mesh-size", "0.26"]
 # The parameter set found to meet all six conditions in the adopted reading (docs/vault_study.md,
@@ -99,28 +92,17 @@ POINTS_FULL = dict(POINTS_QUICK, **{
 THRESHOLDS = [("stability", 0.33), ("crushing", 2.0), ("stability", 6.81), ("stability", 12.06)]
 
 
-def run(cmd: list[str]) -> None:
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stderr}")
-
-
 def evaluate(femdem: str, work: str, name: str, opts: list[str], thresholds: bool) -> dict:
     t0 = time.time()
-    cpath = os.path.join(work, f"conditions_{name}.json")
-    run([femdem, "vault", "conditions", "--json", cpath] + opts)
-    with open(cpath, encoding="utf-8") as f:
-        cond = json.load(f)
+    cond = run_json([femdem, "vault", "conditions"] + opts, os.path.join(work, f"conditions_{name}.json"))
     sf = {}
     if thresholds:
         for crit, heights in (("stability", "0.33,6.81,12.06"), ("crushing", "2")):
-            spath = os.path.join(work, f"sf_{name}_{crit}.json")
-            run([femdem, "vault", "sf", "--heights", heights, "--criterion", crit, "--sf-max", "20",
-                 "--json", spath] + opts)
-            with open(spath, encoding="utf-8") as f:
-                for h in json.load(f)["heights"]:
-                    r = h[crit]
-                    sf[f"{crit}_{h['h_e']:g}"] = r["sf"] if r["bracketed"] else None  # None: no failure <= 20
+            res = run_json([femdem, "vault", "sf", "--heights", heights, "--criterion", crit, "--sf-max", "20"] + opts,
+                           os.path.join(work, f"sf_{name}_{crit}.json"))
+            for h in res["heights"]:
+                r = h[crit]
+                sf[f"{crit}_{h['h_e']:g}"] = r["sf"] if r["bracketed"] else None  # None: no failure <= 20
     sys.stderr.write(f"{EXPERIMENT}: {name}: {time.time() - t0:.1f} s\n")
     return {"conditions": cond["conditions"], "settings": cond["settings"], "sf_star": sf}
 
@@ -153,18 +135,17 @@ def main() -> int:
     for name, (opts, what, _) in points.items():
         res = results[name]
         st = res["settings"]
-        cells, fails = [], []
+        cells = []
         for c in res["conditions"]:
             if c.get("evaluation_failed"):
                 raise SystemExit(f"{EXPERIMENT}: {name}: row {c['i']} diverged (evaluation failed)")
             m = margin(c, st)
-            # The C++ verdict, not the margin's sign: under the growing-energy rule a run above
-            # 10 J whose envelope does not grow is stable (vault_conditions.h, StabilityRule).
-            fails.append(c["fulfil_observed"])
             values[f"vault.map.{name}.row{c['i']}.margin"] = m
             cells.append(f"{m:+.3g}{'' if c['met'] else ' x'}")
+        # The C++ verdicts, not the margins' signs: under the growing-energy rule a run above
+        # 10 J whose envelope does not grow is stable (vault_conditions.h, StabilityRule).
         for r, req in READINGS.items():
-            n = sum(f == q for f, q in zip(fails, req))
+            n = conditions_met(res["conditions"], req)
             values[f"vault.map.{name}.met.{r}"] = n
             all_met[r] += n == 6
         met = "/".join(str(values[f"vault.map.{name}.met.{r}"]) for r in READINGS)
@@ -183,7 +164,7 @@ def main() -> int:
     with open(os.path.join(work, "condition_map.json"), "w", encoding="utf-8") as f:
         json.dump({n: dict(results[n], options=points[n][0], what=points[n][1]) for n in points}, f, indent=1)
     write_results(args.results, EXPERIMENT, args.mode, values,
-                  assumptions=["E01", "E02", "E03", "E06", "E15", "A07", "A11"],
+                  assumptions=["E01", "E02", "E03", "E06", "E15", "A07", "A11", "A16", "A17", "A18"],
                   provenance={"command": [args.femdem, "vault", "conditions|sf"], "points": list(points),
                               "wall_seconds": round(time.time() - t0, 1)})
     sys.stderr.write(f"{EXPERIMENT}: done in {time.time() - t0:.1f} s\n")

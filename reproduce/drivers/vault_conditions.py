@@ -24,24 +24,13 @@ from __future__ import annotations
 import json
 import math
 import os
-import subprocess
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.dirname(HERE))
-
+from vault_common import ROOT, TABLE5_REQUIRED as READINGS, conditions_met, run_json  # puts reproduce/ on sys.path
 from femdem_repro.driver_io import VAULT_READING_FLAGS, driver_arguments, parse_readings, reading_flags, write_results  # noqa: E402
 
 EXPERIMENT = "vault_conditions"
-
-# Required fulfil flags of Table 5 in its readings (errata E01, E02; solver/vault/vault_conditions.cpp).
-READINGS = {
-    "adopted": [0, 0, 1, 0, 1, 0],
-    "text": [0, 0, 1, 0, 1, 1],
-    "as_printed": [0, 0, 1, 1, 0, 0],
-}
 
 # One setting changed at a time from the defaults (docs/vault_study.md, section 1).
 # name: (options, what it tests)
@@ -51,7 +40,7 @@ VARIANTS_QUICK = {
     "damping_20": (["--mass-damping", "20"], "mass damping 20 1/s"),
     "von_mises": (["--stress-measure", "von_mises"], "sigma_mx = von Mises"),
     "c_kpa": (["--c", "11570"], "E06 other reading: c = 11.57 kPa"),
-    "stress_block": (["--stress-average", "block"], "sigma_mx of the block-averaged stress (regularised)"),
+    "stress_block": (["--stress-average", "block"], "sigma_mx of the block-averaged stress (regularised, A16)"),
 }
 VARIANTS_FULL = dict(VARIANTS_QUICK, **{
     "duration_1.0": (["--duration", "1.0"], "run length 1 s (hold 0.9 s)"),
@@ -73,15 +62,10 @@ VARIANTS_FULL = dict(VARIANTS_QUICK, **{
 
 
 def run_conditions(femdem: str, work: str, name: str, options: list[str]) -> dict:
-    path = os.path.join(work, f"conditions_{name}.json")
-    cmd = [femdem, "vault", "conditions", "--json", path] + options
     t0 = time.time()
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stderr}")
+    result = run_json([femdem, "vault", "conditions"] + options, os.path.join(work, f"conditions_{name}.json"))
     sys.stderr.write(f"vault_conditions: {name}: {time.time() - t0:.1f} s\n")
-    with open(path, encoding="utf-8") as f:
-        return json.load(f)
+    return result
 
 
 def f_v(result: dict, required: list[int]) -> float | None:
@@ -142,7 +126,7 @@ def main() -> int:
         values[f"vault.default.row{i}.wall_s"] = c["wall_seconds"]
     for r, req in READINGS.items():
         values[f"vault.default.f_v.{r}"] = f_v_or_exit(base, req, "default")
-        values[f"vault.default.met.{r}"] = sum(c["fulfil_observed"] == q for c, q in zip(conds, req))
+        values[f"vault.default.met.{r}"] = conditions_met(conds, req)
 
     variants = VARIANTS_FULL if args.mode == "full" else VARIANTS_QUICK
     table = {"default": {"what": "defaults (docs/vault_study.md)", "conditions": conds}}
@@ -164,11 +148,11 @@ def main() -> int:
         for c in entry["conditions"]:
             ke = c["kinetic_energy"]
             cells.append(f"{c['fulfil_observed']} ({ke if ke is None else f'{ke:.3g}'} / {(c['sigma_mx'] or 0) / 1e6:.3g})")
-        met = "/".join(str(sum(c["fulfil_observed"] == q for c, q in zip(entry["conditions"], req)))
+        met = "/".join(str(conditions_met(entry["conditions"], req))
                        for req in READINGS.values())
         print(f"| {name}: {entry['what']} | " + " | ".join(cells) + f" | {met} |")
 
-    assumptions = ["E01", "E02", "E03", "E06", "E15", "E17", "A07", "A09", "A11"]
+    assumptions = ["E01", "E02", "E03", "E06", "E15", "E17", "A07", "A09", "A11", "A16"]
     assumptions += [f"{k}: {v}" for k, v in readings.items()]
     write_results(args.results, EXPERIMENT, args.mode, values, assumptions=assumptions,
                   provenance={"command": [args.femdem, "vault", "conditions"], "settings": base["settings"],

@@ -1,40 +1,56 @@
 #!/usr/bin/python3
 """GA identification of {p_n, p_t, mu, c, p_f, G_f} from the six Table 5 conditions (paper
-Section 4.2, Table 6, Figure 11).
+Section 4.2, Table 6, Figure 11), in two readings of the condition runs.
 
 Experiment `vault_identification` of reproduce/manifest.json. Runs `femdem vault identify`
-(solver/vault/vault_identification.h; docs/vault_study.md) once per seed: the GA over Table 6's
-box (GA units: penalties in GN/m, errata E03; c in MPa, E06), Eq. 4 on the six conditions in
-the adopted reading of Table 5 (E01, E02), stopping at f_v = ln(1e-16) (all conditions met) or
-at the generation limit. Population and generation limit are not given by the paper (E09).
+(solver/vault/vault_identification.h; docs/vault_study.md) once per seed and reading: the GA over
+Table 6's box (GA units: penalties in GN/m, errata E03; c in MPa, E06), Eq. 4 on the six
+conditions in the adopted reading of Table 5 (E01, E02), stopping at f_v = ln(1e-16) (all
+conditions met) or at the generation limit. Population and generation limit are not given by
+the paper (E09). The readings of one condition run:
+  * default: the study's defaults (2 triangles per block, no damping, 0.5 x the critical step),
+    where no parameter set meets row 3 (docs/vault_study.md section 4, vault_condition_map);
+  * allsix (errata A18): triangles <= 0.26 m, mass damping 1 1/s, the reading in which a
+    parameter set meeting all six conditions is known. Same run protocol and time step otherwise
+    (ramp 0.1 s, run 0.2 s, 0.5 x the critical step, final-energy stability rule,
+    triangle-maximum stress).
+Per reading its own population / generation limit / seeds (--<reading>-population ...: an
+individual costs ~50 x more CPU on the fine mesh).
 
 Reported: `table6.min.*`, `table6.max.*` (the bounds used), `table6.opt.*` (the best point of the
-first seed; the paper's optimum is not unique, so the rows are `info`), `fig11.convergence_generation`
-(the generation of the first seed's last improvement), without reference rows `vault.id.*`:
-each seed's best f_v, conditions met, stop reason, wall time, and the spread (min, max) of each
-parameter over the seeds' best points and the final-population members that meet all
-conditions. Series `best` and `mean` (first seed) feed Figure 11.
+default reading's first seed; the paper's optimum is not unique, so the rows are `info`),
+`fig11.convergence_generation` (that seed's last improvement), and without reference rows, per
+reading R (`vault.id.*` for default, `vault.id.allsix.*`): each seed's best f_v, conditions met,
+whether all six are met, generations, evaluations, wall time and best point, the number of
+distinct parameter sets found that meet all six, and the spread (min, max; also relative to
+Table 6's bounds, 0 = lower, 1 = upper bound) of each parameter over those sets (over the seeds'
+best points when none was found, flagged by `spread_is_of_satisfying_sets` = 0); for allsix
+also (full mode) how many conditions Table 6's optimum meets in that reading. Series `best` / `mean` (default,
+first seed) and `best_allsix` / `mean_allsix` feed Figure 11; Table 6 with both readings beside
+the paper's is printed as Markdown to the driver's log and written to <work-dir>/table6.md.
 
     /usr/bin/python3 reproduce/drivers/vault_identification.py --results out.json --mode quick \
-        --work-dir /tmp/w --femdem build/solver/cli/femdem --population 6 --generations 1 --seeds 1
+        --work-dir /tmp/w --femdem build/solver/cli/femdem --population 6 --generations 1 --seeds 1 \
+        --allsix-population 2 --allsix-generations 0 --allsix-seeds 1
 """
 from __future__ import annotations
 
+import csv
 import json
 import math
 import os
-import subprocess
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.dirname(HERE))
-
+from vault_common import ROOT, run_json  # puts reproduce/ on sys.path
 from femdem_repro.driver_io import VAULT_READING_FLAGS, driver_arguments, parse_readings, reading_flags, write_results  # noqa: E402
 
 EXPERIMENT = "vault_identification"
 NAMES = ["p_n", "p_t", "mu", "c", "p_f", "G_f"]
+# The condition-run options of each reading (errata A18 for allsix; docs/vault_study.md section 4).
+ALLSIX = ["--mesh", "max-size", "--mesh-size", "0.26", "--mass-damping", "1"]
+READINGS = {"default": [], "allsix": ALLSIX}
+LIMIT = math.log(1e-16)  # Eq. 4 when all conditions are met
 
 
 def last_improvement(history: list[dict]) -> int:
@@ -45,12 +61,97 @@ def last_improvement(history: list[dict]) -> int:
     return gen
 
 
+def identify(femdem: str, work: str, reading: str, table5: str, population: int, generations: int,
+             seeds: int, threads: int) -> list[dict]:
+    runs = []
+    for seed in range(1, seeds + 1):
+        tag = f"{reading}_seed{seed}"
+        t = time.time()
+        runs.append(run_json([femdem, "vault", "identify", "--population", str(population), "--generations",
+                              str(generations), "--seed", str(seed), "--threads", str(threads), "--table5", table5,
+                              "--history", os.path.join(work, f"history_{tag}.csv")] + READINGS[reading],
+                             os.path.join(work, f"identify_{tag}.json"), progress=True))  # GA progress on stderr
+        r = runs[-1]
+        sys.stderr.write(f"{EXPERIMENT}: {reading} seed {seed}: f_v {r['best_fitness']:.4f}, "
+                         f"{sum(c['met'] for c in r['best_conditions'])} of 6 met, "
+                         f"{r['ga']['evaluations']} evaluations, {time.time() - t:.1f} s\n")
+    return runs
+
+
+def summarise(prefix: str, runs: list[dict], values: dict, intervals: dict | None) -> dict:
+    """Per-seed values and the spread of the sets meeting all six (or of the best points)."""
+    lo_b, hi_b = runs[0]["bounds"]["lower"], runs[0]["bounds"]["upper"]
+    bests = []
+    for seed, r in enumerate(runs, start=1):
+        p = f"{prefix}.seed{seed}"
+        values[f"{p}.best_f_v"] = r["best_fitness"]
+        values[f"{p}.conditions_met"] = sum(c["met"] for c in r["best_conditions"])
+        values[f"{p}.all_met"] = int(r["best_fitness"] <= LIMIT)
+        values[f"{p}.generations"] = r["ga"]["generations"]
+        values[f"{p}.evaluations"] = r["ga"]["evaluations"]
+        values[f"{p}.wall_s"] = r["ga"]["wall_seconds"]
+        for k, name in enumerate(NAMES):
+            values[f"{p}.{name}"] = r["best_x"][k]
+        bests.append(r["best_x"])
+    satisfying: list[list[float]] = []
+    for r in runs:  # distinct sets over the seeds (the best point is one of them when it meets all six)
+        for s in r["satisfying"]:
+            if s not in satisfying:
+                satisfying.append(s)
+    values[f"{prefix}.seeds_all_met"] = sum(int(r["best_fitness"] <= LIMIT) for r in runs)
+    values[f"{prefix}.satisfying_sets"] = len(satisfying)
+    spread_of = satisfying if satisfying else bests
+    spread = {}
+    for k, name in enumerate(NAMES):
+        lo, hi = min(p[k] for p in spread_of), max(p[k] for p in spread_of)
+        values[f"{prefix}.spread.{name}.min"] = lo
+        values[f"{prefix}.spread.{name}.max"] = hi
+        values[f"{prefix}.spread.{name}.min_rel"] = (lo - lo_b[k]) / (hi_b[k] - lo_b[k])
+        values[f"{prefix}.spread.{name}.max_rel"] = (hi - lo_b[k]) / (hi_b[k] - lo_b[k])
+        spread[name] = (lo, hi)
+        if intervals is not None:
+            intervals[f"table6.opt.{name}"] = [lo, hi]
+    values[f"{prefix}.spread_is_of_satisfying_sets"] = int(bool(satisfying))
+    return spread
+
+
+def paper_optimum() -> dict[str, str]:
+    path = os.path.join(ROOT, "reference_data", "bravo2023_table6.csv")
+    with open(path, encoding="utf-8") as f:
+        rows = csv.DictReader(line for line in f if not line.startswith("#"))
+        return {r["name"]: r["printed"] for r in rows}
+
+
+def table6_markdown(runs: dict[str, list[dict]], spreads: dict[str, dict]) -> str:
+    paper = paper_optimum()
+    units = runs["default"][0]["parameter_units"]
+    cols = [r for r in ("default", "allsix") if r in runs]
+    head = "| parameter | unit | Min. | Max. | paper Opt. | " + " | ".join(
+        f"ours {r} (seed 1) | {r}: spread over {len(runs[r])} seeds" for r in cols) + " |"
+    lines = [head, "|---" * (5 + 2 * len(cols)) + "|"]
+    for k, name in enumerate(NAMES):
+        cells = [name, units[k], paper[f"table6.min.{name}"], paper[f"table6.max.{name}"], paper[f"table6.opt.{name}"]]
+        for r in cols:
+            lo, hi = spreads[r][name]
+            cells += [f"{runs[r][0]['best_x'][k]:.4g}", f"[{lo:.4g}, {hi:.4g}]"]
+        lines.append("| " + " | ".join(cells) + " |")
+    met = ["f_v (conditions met), per seed", "", "", "", "-36.84 (6, paper)"]
+    for r in cols:
+        met += ["; ".join(f"{x['best_fitness']:.2f} ({sum(c['met'] for c in x['best_conditions'])})" for x in runs[r]),
+                "sets meeting all six: " + str(len({json.dumps(s) for x in runs[r] for s in x["satisfying"]}))]
+    lines.append("| " + " | ".join(met) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main() -> int:
     ap = driver_arguments(EXPERIMENT, __doc__)
     ap.add_argument("--femdem", required=True)
     ap.add_argument("--population", type=int, default=16)
     ap.add_argument("--generations", type=int, default=40)
     ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--allsix-population", type=int, default=10)
+    ap.add_argument("--allsix-generations", type=int, default=5)
+    ap.add_argument("--allsix-seeds", type=int, default=3, help="0: skip the allsix reading")
     ap.add_argument("--threads", type=int, default=0)
     args = ap.parse_args()
     readings = parse_readings(args.reading)
@@ -63,21 +164,13 @@ def main() -> int:
     os.makedirs(work, exist_ok=True)
     t0 = time.time()
 
-    runs = []
-    for seed in range(1, args.seeds + 1):
-        path = os.path.join(work, f"identify_seed{seed}.json")
-        cmd = [args.femdem, "vault", "identify", "--population", str(args.population), "--generations",
-               str(args.generations), "--seed", str(seed), "--threads", str(args.threads), "--table5", table5,
-               "--json", path, "--history", os.path.join(work, f"history_seed{seed}.csv")]
-        t = time.time()
-        proc = subprocess.run(cmd, stdout=subprocess.PIPE, text=True)  # GA progress on stderr
-        if proc.returncode != 0:
-            raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode})")
-        with open(path, encoding="utf-8") as f:
-            runs.append(json.load(f))
-        sys.stderr.write(f"vault_identification: seed {seed}: {time.time() - t:.1f} s\n")
+    runs = {"default": identify(args.femdem, work, "default", table5, args.population, args.generations,
+                                args.seeds, args.threads)}
+    if args.allsix_seeds > 0:
+        runs["allsix"] = identify(args.femdem, work, "allsix", table5, args.allsix_population,
+                                  args.allsix_generations, args.allsix_seeds, args.threads)
 
-    first = runs[0]
+    first = runs["default"][0]
     values: dict[str, float] = {}
     for k, name in enumerate(NAMES):
         values[f"table6.min.{name}"] = first["bounds"]["lower"][k]
@@ -88,45 +181,46 @@ def main() -> int:
     values["sec4.kinetic_energy_threshold"] = first["settings"]["stable_energy"]
     values["sec4.out_scaling"] = first["settings"]["out_scale"]
     values["sec4.epsilon"] = first["objective_epsilon"]
-    limit = math.log(1e-16)
-    points = []
-    for seed, r in enumerate(runs, start=1):
-        values[f"vault.id.seed{seed}.best_f_v"] = r["best_fitness"]
-        values[f"vault.id.seed{seed}.conditions_met"] = sum(c["met"] for c in r["best_conditions"])
-        values[f"vault.id.seed{seed}.all_met"] = int(r["best_fitness"] <= limit)
-        values[f"vault.id.seed{seed}.generations"] = r["ga"]["generations"]
-        values[f"vault.id.seed{seed}.evaluations"] = r["ga"]["evaluations"]
-        values[f"vault.id.seed{seed}.wall_s"] = r["ga"]["wall_seconds"]
+    intervals: dict[str, list[float]] = {}
+    spreads = {"default": summarise("vault.id", runs["default"], values, intervals)}
+    series = {}
+    for reading, rs in runs.items():
+        hist = rs[0]["history"]
+        key = "" if reading == "default" else f"_{reading}"
+        series[f"best{key}"] = {"x": [h["generation"] for h in hist], "y": [h["best"] for h in hist],
+                                "x_label": "generation", "y_label": "f_v", "label": f"best ({reading}, seed 1)"}
+        series[f"mean{key}"] = {"x": [h["generation"] for h in hist if h["mean"] is not None],
+                                "y": [h["mean"] for h in hist if h["mean"] is not None],
+                                "x_label": "generation", "y_label": "f_v", "label": f"mean ({reading}, seed 1)"}
+    assumptions = ["E03", "E06", "E09", "E11", "E15", "A07", "A11", f"E01: Table 5 reading {table5}",
+                   f"E02: Table 5 reading {table5}"]
+    if "allsix" in runs:
+        spreads["allsix"] = summarise("vault.id.allsix", runs["allsix"], values, None)
         for k, name in enumerate(NAMES):
-            values[f"vault.id.seed{seed}.{name}"] = r["best_x"][k]
-        points.append(r["best_x"])
-        points += [p for p in r["satisfying"] if p != r["best_x"]]
-    satisfying = [p for r in runs for p in r["satisfying"]]
-    values["vault.id.satisfying_sets"] = len(satisfying)
-    intervals = {}
-    spread_of = satisfying if satisfying else points  # sets meeting all conditions, else the bests
-    for k, name in enumerate(NAMES):
-        lo, hi = min(p[k] for p in spread_of), max(p[k] for p in spread_of)
-        values[f"vault.id.spread.{name}.min"] = lo
-        values[f"vault.id.spread.{name}.max"] = hi
-        intervals[f"table6.opt.{name}"] = [lo, hi]
-    values["vault.id.spread_is_of_satisfying_sets"] = int(bool(satisfying))
-
-    hist = first["history"]
-    series = {
-        "best": {"x": [h["generation"] for h in hist], "y": [h["best"] for h in hist],
-                 "x_label": "generation", "y_label": "f_v", "label": "best (seed 1)"},
-        "mean": {"x": [h["generation"] for h in hist if h["mean"] is not None],
-                 "y": [h["mean"] for h in hist if h["mean"] is not None],
-                 "x_label": "generation", "y_label": "f_v", "label": "mean (seed 1)"},
-    }
-    assumptions = ["E03", "E06", "E09", "E11", "E15", "A07", "A11", f"E01: Table 5 reading {table5}", f"E02: Table 5 reading {table5}"]
+            values[f"vault.id.allsix.opt.{name}"] = runs["allsix"][0]["best_x"][k]
+        values["vault.id.allsix.convergence_generation"] = last_improvement(runs["allsix"][0]["history"])
+    if "allsix" in runs and args.mode == "full":
+        # Does the paper's optimum meet the conditions in this reading? (one extra individual;
+        # full mode only, to keep the quick mode's addition small)
+        res = run_json([args.femdem, "vault", "conditions", "--table5", table5] + ALLSIX,
+                       os.path.join(work, "conditions_allsix_table6_optimum.json"))
+        values["vault.id.allsix.table6_optimum.conditions_met"] = sum(c["met"] for c in res["conditions"])
+    if "allsix" in runs:
+        assumptions.append("A18: allsix reading " + " ".join(ALLSIX))
+    table = table6_markdown(runs, spreads)
+    print("Table 6, ours beside the paper's (GA units: penalties GN/m, c MPa)\n\n" + table)
+    with open(os.path.join(work, "table6.md"), "w", encoding="utf-8") as f:
+        f.write(table)
     write_results(args.results, EXPERIMENT, args.mode, values, intervals=intervals, series=series,
                   assumptions=assumptions,
                   provenance={"population": args.population, "generations": args.generations,
                               "seeds": args.seeds, "settings": first["settings"],
+                              "allsix": {"population": args.allsix_population,
+                                         "generations": args.allsix_generations, "seeds": args.allsix_seeds,
+                                         "options": ALLSIX,
+                                         "settings": runs["allsix"][0]["settings"] if "allsix" in runs else None},
                               "wall_seconds": round(time.time() - t0, 1)})
-    sys.stderr.write(f"vault_identification: done in {time.time() - t0:.1f} s\n")
+    sys.stderr.write(f"{EXPERIMENT}: done in {time.time() - t0:.1f} s\n")
     return 0
 
 

@@ -11,6 +11,13 @@ crosses SF = 1 (lower and upper crossing, linear interpolation between grid poin
 does not produce is not reported (the report shows it as missing). Intervals: [min, max] over
 the readings.
 
+With `--allsix 1` (full mode) the curve is also computed in the all-six reading (errata A18:
+triangles <= 0.26 m, mass damping 1 1/s) with the parameter set that
+meets all six Table 5 conditions there (Table 6's optimum with p_n = 11.93 GN/m; docs/vault_study.md
+section 4): series `stability_allsix`, `crushing_allsix` and values `vault.sf.allsix.*`. That
+reading was chosen to meet Table 5, so it is reported beside the paper's limits, not folded into
+the intervals the zone limits are judged with (the paper's values stay the reference).
+
     /usr/bin/python3 reproduce/drivers/vault_sf_curve.py --results out.json --mode quick \
         --work-dir /tmp/w --femdem build/solver/cli/femdem --heights 0.33,2,6.81 --readings 1
 """
@@ -34,6 +41,9 @@ READINGS = [
     ("mesh_0.5", ["--mesh", "max-size", "--mesh-size", "0.5"], "triangles <= 0.5 m"),
     ("intrados", ["--dimensions", "intrados"], "A04: 15 m and 8 m are intrados dimensions"),
 ]
+# The all-six reading (errata A18) with the set that meets all six conditions in it.
+ALLSIX = ("allsix", ["--mesh", "max-size", "--mesh-size", "0.26", "--mass-damping", "1", "--pn", "11.93e9"],
+          "A18: 0.26 m triangles, damping 1 1/s, p_n 11.93 GN/m")
 
 
 def crossings(h: list[float], y: list[float], level: float) -> list[float]:
@@ -75,11 +85,31 @@ def zone_limits(rows: list[dict]) -> dict[str, float]:
     return out
 
 
+def run_allsix(femdem: str, work: str, heights: str, flags: list[str]) -> list[dict]:
+    """The all-six reading's curve: the stability and the crushing searches side by side (one
+    process each: the fine mesh costs ~50 x the study's), merged per height."""
+    name, opts, _ = ALLSIX
+    procs = {}
+    for crit in ("stability", "crushing"):
+        path = os.path.join(work, f"sf_{name}_{crit}.json")
+        cmd = [femdem, "vault", "sf", "--heights", heights, "--criterion", crit, "--sf-max", "20", "--json", path]
+        procs[crit] = (path, cmd, subprocess.Popen(cmd + opts + flags, stdout=subprocess.DEVNULL))
+    merged: dict[float, dict] = {}
+    for crit, (path, cmd, proc) in procs.items():
+        if proc.wait() != 0:
+            raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode})")
+        with open(path, encoding="utf-8") as f:
+            for h in json.load(f)["heights"]:
+                merged.setdefault(h["h_e"], {"h_e": h["h_e"]})[crit] = h[crit]
+    return [merged[h] for h in sorted(merged)]
+
+
 def main() -> int:
     ap = driver_arguments(EXPERIMENT, __doc__)
     ap.add_argument("--femdem", required=True)
     ap.add_argument("--heights", default="0.2,0.33,1,2,3.2,5,6.81,9,12.06,14")
     ap.add_argument("--readings", type=int, default=1, help="how many of the readings to run (1: defaults)")
+    ap.add_argument("--allsix", type=int, default=0, help="1: also the all-six reading (A18), reported apart")
     args = ap.parse_args()
     extra = parse_readings(args.reading)
     flags = reading_flags(extra, {k: v for k, v in VAULT_READING_FLAGS.items() if k[0] in ('E03', 'E06', 'A11')},
@@ -97,6 +127,9 @@ def main() -> int:
         with open(path, encoding="utf-8") as f:
             results[name] = json.load(f)
         sys.stderr.write(f"vault_sf_curve: {name} ({what}): {time.time() - t0:.1f} s\n")
+    allsix = run_allsix(args.femdem, work, args.heights, flags) if args.allsix else None
+    if allsix is not None:
+        sys.stderr.write(f"vault_sf_curve: {ALLSIX[0]} ({ALLSIX[2]}): {time.time() - t0:.1f} s\n")
 
     values: dict[str, float] = {}
     intervals: dict[str, list[float]] = {}
@@ -122,13 +155,27 @@ def main() -> int:
                                      "x_label": "h_e", "y_label": "SF", "label": f"stability ({name})"}
         series[f"crushing{key}"] = {"x": hs, "y": [x["crushing"]["sf"] for x in r["heights"]],
                                     "x_label": "h_e", "y_label": "SF", "label": f"crushing ({name})"}
+    if allsix is not None:
+        for k, v in zone_limits(allsix).items():
+            values[f"vault.sf.allsix.{k}"] = v
+        for r in allsix:
+            values[f"vault.sf.allsix.h{r['h_e']:g}.stability"] = r["stability"]["sf"]
+            values[f"vault.sf.allsix.h{r['h_e']:g}.crushing"] = r["crushing"]["sf"]
+        hs = [x["h_e"] for x in allsix]
+        for crit in ("stability", "crushing"):
+            series[f"{crit}_allsix"] = {"x": hs, "y": [x[crit]["sf"] for x in allsix], "x_label": "h_e",
+                                        "y_label": "SF", "label": f"{crit} (all-six reading, A18)"}
     assumptions = ["E01", "E02", "E17", "E18", "A04", "A07", "A08", "A11"] + [f"{k}: {v}" for k, v in extra.items()]
+    if allsix is not None:
+        assumptions.append("A18: allsix curve " + " ".join(ALLSIX[1]))
     write_results(args.results, EXPERIMENT, args.mode, values, intervals=intervals, series=series,
                   assumptions=assumptions,
                   provenance={"heights": args.heights, "readings": list(results),
                               "censored": {n: [x["h_e"] for x in r["heights"]
                                                if not (x["stability"]["bracketed"] and x["crushing"]["bracketed"])]
                                            for n, r in results.items()},
+                              "allsix_censored": [x["h_e"] for x in allsix or []
+                                                  if not (x["stability"]["bracketed"] and x["crushing"]["bracketed"])],
                               "wall_seconds": round(time.time() - t0, 1)})
     return 0
 

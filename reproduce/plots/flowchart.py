@@ -121,7 +121,13 @@ def draw(desc: dict, output_dir: str, stem: str) -> list[str]:
     ax.grid(False)
     for s in desc["steps"]:
         x, y = pos[s["id"]]
+        # A text of more than 3 lines gets a smaller font (and proportionally longer lines), so
+        # that it stays inside its box.
+        fontsize = 6.0
         text = "\n".join(textwrap.wrap(s["text"], WRAP))
+        if text.count("\n") >= 3:
+            fontsize = 5.0
+            text = "\n".join(textwrap.wrap(s["text"], int(WRAP * 6 / fontsize)))
         if s["kind"] == "decision":
             ax.add_patch(Polygon([(x - BOX_W / 2, y), (x, y + BOX_H / 2), (x + BOX_W / 2, y),
                                   (x, y - BOX_H / 2)], closed=True, facecolor="#fff5d6",
@@ -133,7 +139,7 @@ def draw(desc: dict, output_dir: str, stem: str) -> list[str]:
                                         BOX_W - 2 * pad, BOX_H - 2 * pad,
                                         boxstyle=f"round,pad={pad}", facecolor=face,
                                         edgecolor="black", linewidth=0.8))
-        ax.text(x, y, text, ha="center", va="center", fontsize=6)
+        ax.text(x, y, text, ha="center", va="center", fontsize=fontsize)
     left = min(x for x, _ in pos.values()) - BOX_W / 2
     arrow = dict(arrowstyle="-|>", color="black", linewidth=0.7, shrinkA=0, shrinkB=0)
     n_back = 0

@@ -12,7 +12,8 @@ For the curve figures of the paper (2, 4-6, 8, 11-13) until one needs something 
     --paper-point table5.row2.h_e:table5.row2.sf ...   published points (x name:y name)
     --paper-vline NAME / --paper-hline NAME             published single values as dashed lines
 
-Each `--series` key is a curve of the results' "series" (its "label" names the case); every
+Each `--series` key is a curve of the results' "series" (its "label" names the case; an
+`--optional-series` key is drawn only when the results have it); every
 published value is read from reference_data by its name, so no number is typed here.
 """
 from __future__ import annotations
@@ -33,6 +34,8 @@ def main(argv=None) -> int:
     ap.add_argument("--output-dir", required=True)
     ap.add_argument("--stem", required=True)
     ap.add_argument("--series", nargs="+", required=True, help="keys of the results' series")
+    ap.add_argument("--optional-series", nargs="*", default=[],
+                    help="keys drawn when the results have them (e.g. a reading only the full mode runs)")
     ap.add_argument("--x", nargs=2, required=True, metavar=("QUANTITY", "UNIT"))
     ap.add_argument("--y", nargs=2, required=True, metavar=("QUANTITY", "UNIT"))
     ap.add_argument("--paper-point", nargs="*", default=[], metavar="XNAME:YNAME")
@@ -60,7 +63,7 @@ def main(argv=None) -> int:
     import plot_style as ps  # matplotlib is loaded only once the inputs are known good
 
     fig, ax = ps.new_figure()
-    for k in args.series:
+    for k in args.series + [k for k in args.optional_series if k in series]:
         s = series[k]
         ps.plot_ours(ax, s["x"], s["y"], label=s.get("label", k))
     if args.paper_point:

@@ -69,6 +69,20 @@ VaultRunSettings default_run_settings() {
   return s;
 }
 
+VaultRunSettings allsix_run_settings() {
+  VaultRunSettings s = default_run_settings();
+  s.vault.geometry.mesh = builders::VaultGeometryOptions::Mesh::MaxSize;
+  s.vault.geometry.mesh_size = 0.26;  // [m]
+  s.mass_damping = s.vault.mass_damping = 1.0;  // [1/s]
+  return s;
+}
+
+VaultParameters allsix_parameters() {
+  VaultParameters p = table6_optimum();
+  p.pn = 11.93e9;  // [N/m^3] Table 6's lower bound of p_n in GN/m (errata E03)
+  return p;
+}
+
 const char* to_string(StabilityRule r) {
   return r == StabilityRule::FinalEnergy ? "final_energy" : "growing_energy";
 }

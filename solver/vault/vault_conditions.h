@@ -144,6 +144,17 @@ struct VaultRunSettings {
 // in 2 triangles (`--mesh minimal`; the paper's 16 blocks, no internal mesh given).
 VaultRunSettings default_run_settings();
 
+// The all-six reading (errata A18; docs/vault_study.md section 4): the defaults with triangles
+// of at most 0.26 m and mass damping alpha = 1 1/s -- the reading in which a parameter set
+// meeting all six conditions of Table 5 (adopted reading) is known: allsix_parameters(). Same as
+// the drivers' options `--mesh max-size --mesh-size 0.26 --mass-damping 1`. The time step stays
+// the study's 0.5 x the estimated critical one: at 0.9 x, points of Table 6's box with a high
+// p_n blow up (docs/vault_study.md section 2).
+VaultRunSettings allsix_run_settings();
+// Table 6's optimum with p_n at Table 6's lower bound (11.93 GN/m): meets all six conditions
+// of the adopted reading in allsix_run_settings() (a knife edge: docs/vault_study.md section 4).
+VaultParameters allsix_parameters();
+
 // What one condition run gives.
 struct ConditionOutcome {
   VaultCondition condition;

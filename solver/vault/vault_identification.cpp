@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "identification/objectives.h"
+#include "identification/thread_pool.h"
 
 namespace femdem::vault {
 
@@ -69,7 +70,15 @@ VaultIdentificationResult identify_vault(const std::vector<VaultCondition>& cond
   r.penalties_in_mn = penalties_in_mn;
   r.ga = identification::run_ga(objective, table6_bounds(), ga, observer);
   r.best = parameters_from_ga(r.ga.best_x, penalties_in_mn);
-  for (const VaultCondition& c : conditions) r.best_outcomes.push_back(evaluate_condition(c, r.best, settings));
+  // The best point's six runs once more for their outcomes, side by side (each writes its own
+  // slot, so the result does not depend on the thread count; on the 0.26 m mesh of the all-six
+  // reading a sequential re-run cost as much as a generation of 2 individuals).
+  r.best_outcomes.resize(conditions.size());
+  identification::ThreadPool pool(ga.threads);
+  pool.parallel_for(static_cast<int>(conditions.size()), [&](int i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    r.best_outcomes[k] = evaluate_condition(conditions[k], r.best, settings);
+  });
   // Final-population members meeting every condition, best first (the population is not sorted).
   std::vector<std::size_t> idx;
   for (std::size_t k = 0; k < r.ga.final_population.size(); ++k)

@@ -7,7 +7,8 @@ under solver/, or a bare name looked up in `describes`) must resolve
 (reproduce/drivers/flow_description.py): a step whose code is renamed or removed fails here, so
 the drawn figure cannot drift from the code unnoticed. The bridge's description (Figure 7) names
 the code of every step. The checker itself must catch a missing function, a missing file and a
-malformed reference.
+malformed reference. Figure 10's description names the options of the vault readings (early
+exits, block-averaged stress, growing-energy rule) and an unregistered or unnamed option is caught.
 """
 import copy
 import glob
@@ -23,6 +24,7 @@ import flow_description  # noqa: E402
 
 SOLVER = os.path.join(rp.ROOT, "solver")
 BRIDGE = os.path.join(SOLVER, "identification", "bridge_objective.flow.json")
+VAULT = os.path.join(SOLVER, "vault", "vault_condition.flow.json")
 
 
 class FlowDescriptionsTest(unittest.TestCase):
@@ -57,6 +59,24 @@ class FlowDescriptionsTest(unittest.TestCase):
         problems, found = flow_description.check_description(bad, rp.ROOT)
         self.assertEqual(len(problems), 4, problems)
         self.assertEqual(found, len(desc["steps"]) - 4)
+
+
+    def test_vault_steps_name_the_options_of_its_readings(self):
+        with open(VAULT, encoding="utf-8") as f:
+            desc = json.load(f)
+        named = {o for step in desc["steps"] for o in step.get("options", [])}
+        self.assertEqual(named, {"--collapse-energy", "--early-exit-on-crack", "--stress-average",
+                                 "--stability-rule"})
+        self.assertEqual(flow_description.check_options(desc, rp.ROOT), [])
+        bad = copy.deepcopy(desc)
+        step = next(s for s in bad["steps"] if s.get("options"))
+        step["options"] = step["options"] + ["--no-such-option"]          # not registered
+        other = next(s for s in bad["steps"] if s.get("options") and s is not step)
+        other["text"] = "no option named here"                           # registered, not named
+        problems = flow_description.check_options(bad, rp.ROOT)
+        self.assertEqual(len(problems), 1 + len(other["options"]), problems)
+        del bad["options_in"]
+        self.assertEqual(len(flow_description.check_options(bad, rp.ROOT)), 1)
 
 
 if __name__ == "__main__":

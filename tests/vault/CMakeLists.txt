@@ -6,3 +6,6 @@ femdem_add_gtest(NAME test_vault_verification LABEL verification SOURCES
   test_vault_conditions.cpp)
 femdem_add_gtest(NAME test_vault_cli LABEL smoke SOURCES
   test_vault_cli.cpp)
+# The all-six reading (errata A18) on the 0.26 m mesh: ~6 s of CPU.
+femdem_add_gtest(NAME test_vault_allsix LABEL paper SOURCES
+  test_vault_allsix.cpp)

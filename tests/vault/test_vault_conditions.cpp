@@ -233,5 +233,31 @@ TEST(VaultIdentification, GaOverTableSixBoxReportsItsBestPointConsistently) {
   EXPECT_EQ(r.best.pn, parameters_from_ga(r.ga.best_x).pn);
 }
 
+TEST(VaultIdentification, SameSeedSameResultWhateverTheThreadCount) {
+  // Population 4, one generation, rows 1-2 (cheap on the study's mesh): one thread and two
+  // threads give the same history and best point to the bit (identification.md 1.4: children
+  // are drawn before the parallel evaluation; the all-six reading's GA relies on this too).
+  const VaultRunSettings s = default_run_settings();
+  const std::vector<VaultCondition> all = table5_conditions(Table5Reading::Adopted);
+  const std::vector<VaultCondition> rows = {all[0], all[1]};
+  identification::GaOptions ga;
+  ga.population_sizes = {4};
+  ga.max_generations = 1;
+  ga.max_stall_generations = 2;
+  ga.seed = 3;
+  ga.threads = 1;
+  const VaultIdentificationResult one = identify_vault(rows, s, ga, false);
+  ga.threads = 2;
+  const VaultIdentificationResult two = identify_vault(rows, s, ga, false);
+  EXPECT_EQ(one.ga.best_x, two.ga.best_x);
+  EXPECT_EQ(one.ga.best_fitness, two.ga.best_fitness);
+  ASSERT_EQ(one.ga.history.size(), two.ga.history.size());
+  for (std::size_t g = 0; g < one.ga.history.size(); ++g) {
+    EXPECT_EQ(one.ga.history[g].best_fitness, two.ga.history[g].best_fitness);
+    EXPECT_EQ(one.ga.history[g].mean_fitness, two.ga.history[g].mean_fitness);
+  }
+  EXPECT_EQ(one.ga.final_population, two.ga.final_population);
+}
+
 }  // namespace
 }  // namespace femdem::vault

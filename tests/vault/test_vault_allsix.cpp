@@ -1,0 +1,39 @@
+// The all-six reading (errata A18, docs/vault_study.md section 4): the parameter set known to
+// meet all six Table 5 conditions there does so in our solver, with the margins the docs and
+// the condition map report. About 6 s of CPU for the six conditions on the 0.26 m mesh: label
+// `paper`.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "identification/objectives.h"
+#include "vault/vault_conditions.h"
+
+namespace femdem::vault {
+namespace {
+
+// Margin of a verdict, >= 0 <=> failure: E_c - 10 J [J] or sigma_mx - sigma_u [MPa].
+double margin(const ConditionOutcome& o, const VaultRunSettings& s) {
+  return o.condition.type == 0 ? o.kinetic_energy - s.stable_energy : (o.sigma_mx - s.sigma_u) / 1e6;
+}
+
+TEST(VaultAllSixReading, TheKnownSetMeetsAllSixConditions) {
+  const VaultRunSettings s = allsix_run_settings();
+  std::vector<ConditionOutcome> out;
+  for (const VaultCondition& c : table5_conditions(Table5Reading::Adopted))
+    out.push_back(evaluate_condition(c, allsix_parameters(), s));
+  // Margins measured by vault_condition_map (point `solution`, docs/vault_study.md section 4).
+  const std::array<double, 6> measured = {-9.711, -0.105, 0.019, -0.217, 0.071, -1.580};
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    EXPECT_TRUE(out[i].met) << "row " << i + 1 << " margin " << margin(out[i], s);
+    // 5e-4: the printed rounding of the measured margins (3 decimals) -- the run is deterministic.
+    EXPECT_NEAR(margin(out[i], s), measured[i], 5e-4) << "row " << i + 1;
+  }
+  // Eq. 4 with every out_i = 0 is exactly ln(1e-16).
+  EXPECT_EQ(vault_objective(out), std::log(identification::kObjectiveEpsilon));
+}
+
+}  // namespace
+}  // namespace femdem::vault
