@@ -95,7 +95,8 @@ struct Assembler::Impl {
     for (const InterfaceProperties& p : m.interfaces) laws.push_back(InterfaceLaw::from(p));
     for (const InterfaceSegment& seg : me.interfaces) {
       first_point.push_back(static_cast<int>(committed.size()));
-      joints.push_back(JointElement::from(seg, me));
+      const bool lobatto = m.interfaces[seg.interface].integration == InterfaceProperties::JointIntegration::Lobatto;
+      joints.push_back(JointElement::from(seg, me, 2, lobatto));
       joint_law.push_back(seg.interface);
       committed.resize(committed.size() + joints.back().num_points);
     }

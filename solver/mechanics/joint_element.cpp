@@ -8,7 +8,7 @@
 
 namespace femdem {
 
-JointElement JointElement::from(const InterfaceSegment& s, int num_points) {
+JointElement JointElement::from(const InterfaceSegment& s, int num_points, bool lobatto) {
   if (num_points < 1 || num_points > kMaxJointPoints) {
     throw std::invalid_argument("JointElement::from: number of integration points out of [1, 8]");
   }
@@ -17,7 +17,9 @@ JointElement JointElement::from(const InterfaceSegment& s, int num_points) {
   e.nodes = {s.a0, s.a1, s.b0, s.b1};
   e.length = s.length;
   e.num_points = num_points;
-  const QuadratureRule rule = gauss_legendre(num_points);
+  if (lobatto && num_points != 2 && num_points != 3)
+    throw std::invalid_argument("JointElement::from: the Lobatto rule takes 2 or 3 points");
+  const QuadratureRule rule = lobatto ? gauss_lobatto(num_points) : gauss_legendre(num_points);
   for (int g = 0; g < num_points; ++g) {
     const double tau = 0.5 * (1.0 + rule.points[g]);  // [-1, 1] -> [0, 1]
     e.points[g].sa = s.sa0 + tau * (s.sa1 - s.sa0);
@@ -27,8 +29,8 @@ JointElement JointElement::from(const InterfaceSegment& s, int num_points) {
   return e;
 }
 
-JointElement JointElement::from(const InterfaceSegment& s, const Mesh& mesh, int num_points) {
-  JointElement e = from(s, num_points);
+JointElement JointElement::from(const InterfaceSegment& s, const Mesh& mesh, int num_points, bool lobatto) {
+  JointElement e = from(s, num_points, lobatto);
   for (int i = 0; i < 4; ++i) e.X.segment<2>(2 * i) = mesh.nodes[e.nodes[i]];
   return e;
 }

@@ -26,8 +26,14 @@
 // Integration: n-point Gauss-Legendre (default 2). For an elastic joint the traction is linear
 // along the segment and the integrand N_i N_j quadratic: 2 points integrate the stiffness,
 // including the bending (relative rotation) stiffness, exactly; 1 point misses the bending
-// stiffness. (Nodal/Lobatto integration, often used for cohesive elements to avoid traction
-// oscillations on stiff joints, would be the alternative.)
+// stiffness. Option (interface key "integration": "lobatto"): the 2-point Gauss-Lobatto
+// (nodal, trapezoid) rule, recommended for interface elements with stiff penalties because it
+// decouples the nodal pairs and avoids traction oscillations (Schellekens & de Borst 1993, Int.
+// J. Numer. Meth. Eng. 36). Its points sit at the segment ends, so a dry joint's hinge is at the
+// corner (a block tips at F = W b / (2 h), as a rigid block does), while Gauss points put it
+// L (1 - 1/sqrt 3) / 2 = 0.21 L inside (F = W b / (2 sqrt 3 h)). The price: the trapezoid rule
+// integrates the quadratic N_i N_j inexactly, the elastic stiffness is lumped and the relative-
+// rotation (bending) stiffness of a segment is 3x the exact p_n L^3 t / 12 (p_n L^3 t / 4).
 #pragma once
 #include <Eigen/Core>
 #include <array>
@@ -63,8 +69,10 @@ struct JointElement {
   Vec8d X = Vec8d::Zero();
   // num_points in [1, kMaxJointPoints]; throws std::invalid_argument otherwise or if L <= 0.
   // Without the mesh, X stays zero (positions and displacements then coincide).
-  static JointElement from(const InterfaceSegment& segment, int num_points = 2);
-  static JointElement from(const InterfaceSegment& segment, const Mesh& mesh, int num_points = 2);
+  // lobatto: the nodal (Gauss-Lobatto) rule instead of Gauss-Legendre; num_points 2 or 3.
+  static JointElement from(const InterfaceSegment& segment, int num_points = 2, bool lobatto = false);
+  static JointElement from(const InterfaceSegment& segment, const Mesh& mesh, int num_points = 2,
+                           bool lobatto = false);
 };
 
 namespace joint_detail {

@@ -28,6 +28,12 @@ void legendre(int n, double x, double* p, double* dp) {
 
 }  // namespace
 
+QuadratureRule gauss_lobatto(int n) {
+  if (n == 2) return {{-1.0, 1.0}, {1.0, 1.0}};
+  if (n == 3) return {{-1.0, 0.0, 1.0}, {1.0 / 3.0, 4.0 / 3.0, 1.0 / 3.0}};
+  throw std::invalid_argument("gauss_lobatto: the number of points must be 2 or 3");
+}
+
 QuadratureRule gauss_legendre(int n) {
   if (n < 1) throw std::invalid_argument("gauss_legendre: the number of points must be >= 1");
   QuadratureRule rule;

@@ -41,6 +41,11 @@ struct InterfaceProperties {
   double pf = 0.0;   // fracture (bond) penalty [N/m^3], > 0
   double Gf = 0.0;   // mode-I fracture energy [J/m^2 = N/m], > 0
   double Gf_II = 0.0;  // mode-II fracture energy [J/m^2]; the reader stores Gf when the file omits it
+  // Integration rule of the joint elements on this interface (joint_element.h): 2-point
+  // Gauss-Legendre (default; exact elastic stiffness) or 2-point Lobatto (nodal: the points at
+  // the segment ends, so a dry block rocks about its corner; docs/mechanics.md, Section 7).
+  enum class JointIntegration { Gauss, Lobatto };
+  JointIntegration integration = JointIntegration::Gauss;
 };
 
 // Which interface properties apply between two blocks: the first rule whose groups match

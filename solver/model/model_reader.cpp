@@ -104,7 +104,7 @@ void read_materials(const Field& f, ReadContext& ctx) {
 void read_interfaces(const Field& f, ReadContext& ctx) {
   const auto list = f.elements();
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const Object o(list[i], {"name", "pn", "pt", "mu", "bonded", "c", "ft", "fs", "pf", "Gf", "Gf_II"});
+    const Object o(list[i], {"name", "pn", "pt", "mu", "bonded", "c", "ft", "fs", "pf", "Gf", "Gf_II", "integration"});
     InterfaceProperties p;
     const Field name = o.at("name");
     p.name = name.name();
@@ -129,6 +129,16 @@ void read_interfaces(const Field& f, ReadContext& ctx) {
       p.Gf_II = v->positive("mode-II fracture energy Gf_II");
     } else {
       p.Gf_II = p.Gf;
+    }
+    if (auto v = o.find("integration")) {
+      const std::string rule = v->string();
+      if (rule == "gauss") {
+        p.integration = InterfaceProperties::JointIntegration::Gauss;
+      } else if (rule == "lobatto") {
+        p.integration = InterfaceProperties::JointIntegration::Lobatto;
+      } else {
+        v->fail("joint integration must be \"gauss\" or \"lobatto\", got " + json_fields::describe(v->json()));
+      }
     }
     ctx.model.interfaces.push_back(p);
   }

@@ -38,11 +38,14 @@ struct PushedBlock {
 };
 
 // mesh: the blocks' meshing ("minimal": one joint segment; {"max_size": 0.25}: two).
-PushedBlock pushed_block(double force_over_weight, int load_steps = 4, const json& mesh = "minimal") {
+// integration: the joint's rule ("gauss" or "lobatto", docs/model_format.md); mu: its friction.
+PushedBlock pushed_block(double force_over_weight, int load_steps = 4, const json& mesh = "minimal",
+                         const char* integration = "gauss", double mu = kMu) {
   json m = test::base_model("dry block pushed sideways", 1e9, 0.2, kRho, kG);
   m["blocks"] = json::array({test::block("base", test::rectangle(-1.0, -0.5, 2.0, 0.0), mesh),
                              test::block("block", test::rectangle(0.0, 0.0, kSide, kSide), mesh)});
-  m["interfaces"] = json::array({{{"name", "dry"}, {"pn", 1e10}, {"pt", 1e10}, {"mu", kMu}}});
+  m["interfaces"] = json::array(
+      {{{"name", "dry"}, {"pn", 1e10}, {"pt", 1e10}, {"mu", mu}, {"integration", integration}}});
   m["joints"] = {{"default", "dry"}};
   m["boundary_conditions"] = json::array({{{"type", "fixed"}, {"where", {{"blocks", {"base"}}}}}});
   m["loads"] = json::array(
@@ -148,4 +151,16 @@ TEST(StaticFailureMessage, TippingForceFollowsTheOuterGaussPoint) {
 }
 
 }  // namespace
+// Nodal (Lobatto) joint integration puts the points at the block's corners: the block rocks
+// about its corner like a rigid block, F_tip = W b / (2 h) = 0.5 W for the square (mu = 0.8 so
+// that it does not slide first at mu W): equilibrium at 0.99 F_tip, none at 1.01 F_tip, where
+// the Gauss rule already gave up at 0.2887 W.
+TEST(StaticFailureMessage, WithLobattoJointsTheBlockTipsAboutItsCorner) {
+  const double tip = kSide / (2.0 * kSide), mu = 0.8;
+  const PushedBlock below = pushed_block(0.99 * tip, 4, "minimal", "lobatto", mu);
+  EXPECT_TRUE(below.result.success) << below.result.message;
+  EXPECT_FALSE(pushed_block(1.01 * tip, 4, "minimal", "lobatto", mu).result.success);
+  EXPECT_FALSE(pushed_block(1.01 * kTipOneSegment, 4, "minimal", "gauss", mu).result.success);
+}
+
 }  // namespace femdem

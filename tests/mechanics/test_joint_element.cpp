@@ -179,6 +179,52 @@ TEST(JointElement, TwoPointRuleIntegratesTheBendingStiffnessExactly) {
   }
 }
 
+// The nodal (Lobatto) option: points at the segment ends xi = +-L/2, weights L/2. For the same
+// linear opening 2 sin(theta) xi the moment about the centre is
+//   sum_ends (L/2) t pn 2 sin(theta) xi^2 = t pn 2 sin(theta) L^3 / 4,
+// three times the exact L^3 / 12 (joint_element.h); a uniform opening (pulled apart) is
+// integrated exactly, as by Gauss.
+TEST(JointElement, LobattoRuleHasItsPointsAtTheEndsAndTripleBendingStiffness) {
+  const TwoSquares mesh;
+  InterfaceProperties p = mortar();
+  p.bonded = false;
+  const InterfaceLaw law = InterfaceLaw::from(p);
+  const JointElement e = JointElement::from(mesh.segment(), 2, /*lobatto=*/true);
+  ASSERT_EQ(e.num_points, 2);
+  EXPECT_EQ(e.points[0].sa, 0.0);
+  EXPECT_EQ(e.points[1].sa, 1.0);
+  EXPECT_EQ(e.points[0].weight + e.points[1].weight, 1.0);  // L = 1, exact in binary
+  const double theta = 1e-6, delta0 = 1e-5;
+  const Vec2 centre(0.5, 1.0);
+  std::vector<Vec2> x = mesh.nodes;
+  const Eigen::Matrix2d qa = Eigen::Rotation2Dd(-theta).toRotationMatrix();
+  const Eigen::Matrix2d qb = Eigen::Rotation2Dd(theta).toRotationMatrix();
+  for (int i = 0; i < 4; ++i) x[i] = centre + qa * (mesh.nodes[i] - centre);
+  for (int i = 4; i < 8; ++i) x[i] = centre + qb * (mesh.nodes[i] - centre) - Vec2(0, delta0);
+  std::array<InterfaceHistory, kMaxJointPoints> h{};
+  const Vec8d f = joint_force(e, law, kThickness, gather(e, x), h.data(), nullptr);
+  double moment = 0.0;
+  for (int i : {2, 3}) moment += (mesh.nodes[e.nodes[i]].x() - centre.x()) * f[2 * i + 1];
+  const double trapezoid = kThickness * law.pn * 2 * std::sin(theta) / 4.0;  // L = 1
+  EXPECT_NEAR(moment, trapezoid, 1e-9 * trapezoid);  // round-off of the opening, as above
+
+  // Pulled apart uniformly by delta: both rules give tn L t in total.
+  std::vector<Vec2> pulled = mesh.nodes;
+  const double delta = 1e-6;
+  for (int i = 4; i < 8; ++i) pulled[i].y() += delta;
+  const JointElement g = JointElement::from(mesh.segment(), 2);
+  std::array<InterfaceHistory, kMaxJointPoints> h2{};
+  const Vec8d fl = joint_force(e, law, kThickness, gather(e, pulled), h.data(), nullptr);
+  const Vec8d fg = joint_force(g, law, kThickness, gather(g, pulled), h2.data(), nullptr);
+  double yl = 0.0, yg = 0.0;
+  for (int i : {2, 3}) {
+    yl += fl[2 * i + 1];
+    yg += fg[2 * i + 1];
+  }
+  EXPECT_NEAR(yl, yg, kDisplacementRoundOff * std::abs(yg));
+  EXPECT_THROW(JointElement::from(mesh.segment(), 4, true), std::invalid_argument);
+}
+
 double tangent_error(const JointElement& e, const InterfaceLaw& law, const Vec8d& x,
                      const InterfaceHistory* h, double step) {
   const JointForceTangent k = joint_force_and_tangent(e, law, kThickness, x, h, nullptr);

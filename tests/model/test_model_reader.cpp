@@ -35,6 +35,7 @@ TEST(ModelReader, ReadsTheBaseModel) {
   ASSERT_EQ(m.interfaces.size(), 2u);
   EXPECT_TRUE(m.interfaces[0].bonded);
   EXPECT_EQ(m.interfaces[0].Gf_II, 8.5);  // omitted: same as Gf
+  EXPECT_EQ(m.interfaces[0].integration, femdem::InterfaceProperties::JointIntegration::Gauss);  // omitted: Gauss
   EXPECT_EQ(m.interfaces[0].fs, std::numeric_limits<double>::infinity());  // omitted: no cap
   EXPECT_FALSE(m.interfaces[1].bonded);
   EXPECT_EQ(m.default_interface, 0);
@@ -92,6 +93,7 @@ TEST(ModelReader, ReadsEveryOptionalSection) {
   d["materials"][0]["damping"] = {{"mass_proportional", 2.0}, {"viscous", 1e3}};
   d["interfaces"][0]["Gf_II"] = 20.0;
   d["interfaces"][0]["fs"] = 7.8e8;
+  d["interfaces"][0]["integration"] = "lobatto";
   d["contact"] = {{"enabled", false}, {"search", "initial_neighbours"}, {"neighbour_gap", 1e-3}};
   d["boundary_conditions"].push_back({{"type", "roller"}, {"fix", "x"}, {"where", {{"x", 0}, {"tol", 1e-6}}}});
   d["boundary_conditions"].push_back({{"type", "pinned"}, {"where", {{"point", {1, 0}}}}});
@@ -113,6 +115,7 @@ TEST(ModelReader, ReadsEveryOptionalSection) {
   EXPECT_EQ(m.materials[0].viscous_damping, 1e3);
   EXPECT_EQ(m.interfaces[0].Gf_II, 20.0);
   EXPECT_EQ(m.interfaces[0].fs, 7.8e8);
+  EXPECT_EQ(m.interfaces[0].integration, femdem::InterfaceProperties::JointIntegration::Lobatto);
   EXPECT_FALSE(m.contact.enabled);
   EXPECT_EQ(m.contact.search, femdem::ContactSettings::Search::InitialNeighbours);
   ASSERT_EQ(m.boundary_conditions.size(), 4u);
@@ -282,6 +285,11 @@ TEST(ModelReaderErrors, NegativePenaltiesFrictionAndStrengths) {
   }
   expect_edit_rejected("/interfaces/0/fs", "shear strength fs must be > 0",
                        [](json& d) { d[ptr("/interfaces/0/fs")] = 0.0; });
+}
+
+TEST(ModelReaderErrors, UnknownJointIntegrationRule) {
+  expect_edit_rejected("/interfaces/0/integration", "joint integration must be \"gauss\" or \"lobatto\", got the string \"simpson\"",
+                       [](json& d) { d[ptr("/interfaces/0/integration")] = "simpson"; });
 }
 
 TEST(ModelReaderErrors, BondedInterfaceWithoutCohesiveParameters) {
