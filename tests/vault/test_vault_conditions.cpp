@@ -175,6 +175,31 @@ TEST(VaultConditionRun, GrowingEnergyRuleSeparatesACollapseFromAVibrationAboveTe
   EXPECT_EQ(vib_final.kinetic_energy, vib.kinetic_energy);  // same run, only the reading differs
 }
 
+// A mild instability: at 1.5 x the estimated critical step (the estimate has margins: 1.05 and
+// 1.3 x still run stably) the blow-up grows slowly and every value stays finite for a while.
+// Without the energy guard (K > 2 W_ext + 1 J, vault_conditions.cpp) this run was taken for a
+// crack: measured sigma_mx 11.7 MPa >= sigma_u with E_c 27 741 J at the crack exit, 0.080 s, so
+// row 3 counted as met. With it, the run stops at 0.060 s as a failed evaluation.
+TEST(VaultConditionRun, AnInstabilityWithFiniteValuesIsCaughtByTheEnergyGuard) {
+  VaultRunSettings s = default_run_settings();
+  const VaultCondition row3 = table5_conditions(Table5Reading::Adopted)[2];  // a crushing row
+  double critical = 0.0;
+  {
+    Simulation sim(build_condition_model(row3, table6_optimum(), s));
+    ExplicitSolver probe(sim.model, sim.mesh, sim.assembler, sim.dofs, sim.loads, sim.model.analysis.dynamics);
+    critical = probe.critical_time_step(Eigen::VectorXd::Zero(2 * sim.mesh.num_nodes()));
+  }
+  s.time_step = 1.5 * critical;
+  s.vault.time_step = s.time_step;
+  const ConditionOutcome o = evaluate_condition(row3, table6_optimum(), s);
+  EXPECT_TRUE(o.diverged);
+  EXPECT_TRUE(o.energy_created);
+  EXPECT_TRUE(o.evaluation_failed);
+  EXPECT_EQ(o.observed_fulfil, -1);
+  EXPECT_FALSE(o.met);
+  EXPECT_LT(o.end_time, 0.08);  // stopped before the false crack
+}
+
 TEST(VaultConditionRun, ATimeStepAboveTheCriticalOneDivergesAndIsAFailedEvaluation) {
   // A real divergence: the fixed step 2e-4 s is 5.4 x the estimated critical step of the
   // default vault (3.7e-5 s, set by the joint penalties: docs/vault_study.md step 2), beyond
