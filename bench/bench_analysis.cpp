@@ -5,7 +5,8 @@
 //   2000    the same wall with 2 020 blocks (50 x 40)
 //   20000   the same wall with 20 050 blocks (200 x 100)
 // Benchmarks:
-//   BM_StaticSolve/<m>    one static solve under gravity from rest (target <= 20 ms at ~210)
+//   BM_StaticSolve/<m>    one static solve under gravity from rest (target <= 20 ms at ~210),
+//                         with the CLI's allocator settings (malloc_kept = 1; process_memory.h)
 //   BM_SetupAndSolve/<m>  the same including meshing and setup (what a forward run costs)
 //   BM_ExplicitStep/<m>   central-difference steps; time per run of kExplicitSteps steps,
 //                         s_per_step = one step (target <= 100 us at ~210), steps_per_s, and
@@ -13,9 +14,11 @@
 // The 20 000-block static solve takes tens of seconds: it runs once per repetition.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <memory>
 
 #include "analysis/explicit_dynamics.h"
+#include "analysis/process_memory.h"
 #include "analysis/simulation.h"
 #include "analysis/static_solver.h"
 #include "builders/bridge_builder.h"
@@ -26,6 +29,10 @@ namespace femdem {
 namespace {
 
 constexpr int kBridge = 0;
+
+// The same allocator settings as the CLI's forward runs (analysis/process_memory.h). Set
+// FEMDEM_BENCH_DEFAULT_MALLOC=1 to measure with glibc's defaults instead.
+const bool kMemoryKept = std::getenv("FEMDEM_BENCH_DEFAULT_MALLOC") == nullptr && keep_freed_memory_in_process();
 constexpr int kExplicitSteps = 50;
 
 Model bench_model(int which, bool dynamic) {
@@ -63,6 +70,7 @@ void BM_StaticSolve(benchmark::State& state) {
   }
   model_counters(state, *sim);
   state.counters["newton_iterations"] = r.iterations;
+  state.counters["malloc_kept"] = kMemoryKept ? 1 : 0;  // allocator settings of the CLI in force
 }
 BENCHMARK(BM_StaticSolve)->Arg(kBridge)->Arg(210)->Arg(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StaticSolve)->Arg(20000)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -4,6 +4,7 @@ target_sources(femdem_solver PRIVATE
   explicit_dynamics.cpp
   femdem_forward_model.cpp
   loads.cpp
+  process_memory.cpp
   simulation.cpp
   static_relaxation.cpp
   state_admissibility.cpp

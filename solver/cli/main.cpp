@@ -6,6 +6,7 @@
 #include <exception>
 #include <string>
 
+#include "analysis/process_memory.h"
 #include "cli/commands.h"
 #include "core/input_error.h"
 
@@ -21,6 +22,7 @@ void print_help() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  femdem::keep_freed_memory_in_process();  // forward runs reuse freed memory (process_memory.h)
   if (argc < 2) {
     print_help();
     return femdem::kExitUsage;
