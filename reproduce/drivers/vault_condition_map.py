@@ -30,11 +30,12 @@ from __future__ import annotations
 
 import json
 import os
+import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-from vault_common import ROOT, TABLE5_REQUIRED as READINGS, conditions_met, run_json  # puts reproduce/ on sys.path
+from vault_common import ROOT, TABLE5_REQUIRED as READINGS, conditions_met  # puts reproduce/ on sys.path
 from femdem_repro.driver_io import driver_arguments, write_results  # noqa: E402
 
 EXPERIMENT = "vault_condition_map"
@@ -92,14 +93,36 @@ POINTS_FULL = dict(POINTS_QUICK, **{
 THRESHOLDS = [("stability", 0.33), ("crushing", 2.0), ("stability", 6.81), ("stability", 12.06)]
 
 
+def run_json_or_failed(cmd: list[str], path: str) -> dict | None:
+    """Like run_json, but a run that exits 1 because an explicit run diverged (the CLI's failed
+    evaluation: `vault conditions` still writes its JSON with f_v null, `vault sf` writes none)
+    is returned as that JSON, or None, instead of ending the driver: such a map point is reported
+    as diverged, not dropped."""
+    if os.path.exists(path):
+        os.remove(path)
+    proc = subprocess.run(cmd + ["--json", path], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if proc.returncode == 0 or (proc.returncode == 1 and "diverged" in (proc.stderr + proc.stdout)):
+        if not os.path.exists(path):
+            return None
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stderr}")
+
+
 def evaluate(femdem: str, work: str, name: str, opts: list[str], thresholds: bool) -> dict:
     t0 = time.time()
-    cond = run_json([femdem, "vault", "conditions"] + opts, os.path.join(work, f"conditions_{name}.json"))
+    cond = run_json_or_failed([femdem, "vault", "conditions"] + opts, os.path.join(work, f"conditions_{name}.json"))
+    if cond is None:
+        raise SystemExit(f"{EXPERIMENT}: {name}: vault conditions wrote no results")
     sf = {}
     if thresholds:
         for crit, heights in (("stability", "0.33,6.81,12.06"), ("crushing", "2")):
-            res = run_json([femdem, "vault", "sf", "--heights", heights, "--criterion", crit, "--sf-max", "20"] + opts,
-                           os.path.join(work, f"sf_{name}_{crit}.json"))
+            res = run_json_or_failed([femdem, "vault", "sf", "--heights", heights, "--criterion", crit, "--sf-max", "20"]
+                                     + opts, os.path.join(work, f"sf_{name}_{crit}.json"))
+            if res is None:  # a run of the bisection diverged: no threshold at these heights
+                for h in heights.split(","):
+                    sf[f"{crit}_{float(h):g}"] = "diverged"
+                continue
             for h in res["heights"]:
                 r = h[crit]
                 sf[f"{crit}_{h['h_e']:g}"] = r["sf"] if r["bracketed"] else None  # None: no failure <= 20
@@ -138,7 +161,12 @@ def main() -> int:
         cells = []
         for c in res["conditions"]:
             if c.get("evaluation_failed"):
-                raise SystemExit(f"{EXPERIMENT}: {name}: row {c['i']} diverged (evaluation failed)")
+                # The explicit run diverged (non-finite, or energy created: vault_conditions.cpp):
+                # no verdict and no margin. Seen at p_f = 10^4 GN/m: the estimated stable step
+                # does not account for the bond penalty p_f when p_f > p_n (docs/vault_study.md).
+                values[f"vault.map.{name}.row{c['i']}.diverged"] = 1
+                cells.append("diverged")
+                continue
             m = margin(c, st)
             values[f"vault.map.{name}.row{c['i']}.margin"] = m
             cells.append(f"{m:+.3g}{'' if c['met'] else ' x'}")
@@ -154,6 +182,10 @@ def main() -> int:
             key = f"{crit}_{h:g}"
             if key in res["sf_star"]:
                 v = res["sf_star"][key]
+                if v == "diverged":
+                    values[f"vault.map.{name}.sf_star.{key}.diverged"] = 1
+                    sfs.append("diverged")
+                    continue
                 values[f"vault.map.{name}.sf_star.{key}"] = v if v is not None else 20.0
                 sfs.append(f"{v:.3f}" if v is not None else "> 20")
         print(f"| {name}: {what} | " + " | ".join(cells) + f" | {met} | {' / '.join(sfs) or '-'} |")
