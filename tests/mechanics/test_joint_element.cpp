@@ -147,6 +147,16 @@ TEST(JointElement, RigidRotationOfThePairGivesNoForceAndRotatesAStressedOne) {
   }
 }
 
+// Block A rotated by -theta and block B by +theta about `centre`, B also moved down by delta0.
+std::vector<Vec2> opposite_rotations(const TwoSquares& mesh, const Vec2& centre, double theta, double delta0) {
+  std::vector<Vec2> x = mesh.nodes;
+  const Eigen::Matrix2d qa = Eigen::Rotation2Dd(-theta).toRotationMatrix();
+  const Eigen::Matrix2d qb = Eigen::Rotation2Dd(theta).toRotationMatrix();
+  for (int i = 0; i < 4; ++i) x[i] = centre + qa * (mesh.nodes[i] - centre);
+  for (int i = 4; i < 8; ++i) x[i] = centre + qb * (mesh.nodes[i] - centre) - Vec2(0, delta0);
+  return x;
+}
+
 // Opposite rigid rotations of the two blocks by theta about the joint centre keep the frame
 // fixed and open the joint linearly: opening = -delta0 + 2 sin(theta) xi (xi from the centre).
 // For tn = pn opening the moment of the forces on B about the centre is
@@ -158,11 +168,7 @@ TEST(JointElement, TwoPointRuleIntegratesTheBendingStiffnessExactly) {
   const InterfaceLaw law = InterfaceLaw::from(p);
   const double theta = 1e-6, delta0 = 1e-5;
   const Vec2 centre(0.5, 1.0);
-  std::vector<Vec2> x = mesh.nodes;
-  const Eigen::Matrix2d qa = Eigen::Rotation2Dd(-theta).toRotationMatrix();
-  const Eigen::Matrix2d qb = Eigen::Rotation2Dd(theta).toRotationMatrix();
-  for (int i = 0; i < 4; ++i) x[i] = centre + qa * (mesh.nodes[i] - centre);
-  for (int i = 4; i < 8; ++i) x[i] = centre + qb * (mesh.nodes[i] - centre) - Vec2(0, delta0);
+  const std::vector<Vec2> x = opposite_rotations(mesh, centre, theta, delta0);
   const double exact = kThickness * law.pn * 2 * std::sin(theta) / 12.0;  // L = 1
   for (const int n : {1, 2, 3}) {
     const JointElement e = JointElement::from(mesh.segment(), n);
@@ -196,11 +202,7 @@ TEST(JointElement, LobattoRuleHasItsPointsAtTheEndsAndTripleBendingStiffness) {
   EXPECT_EQ(e.points[0].weight + e.points[1].weight, 1.0);  // L = 1, exact in binary
   const double theta = 1e-6, delta0 = 1e-5;
   const Vec2 centre(0.5, 1.0);
-  std::vector<Vec2> x = mesh.nodes;
-  const Eigen::Matrix2d qa = Eigen::Rotation2Dd(-theta).toRotationMatrix();
-  const Eigen::Matrix2d qb = Eigen::Rotation2Dd(theta).toRotationMatrix();
-  for (int i = 0; i < 4; ++i) x[i] = centre + qa * (mesh.nodes[i] - centre);
-  for (int i = 4; i < 8; ++i) x[i] = centre + qb * (mesh.nodes[i] - centre) - Vec2(0, delta0);
+  const std::vector<Vec2> x = opposite_rotations(mesh, centre, theta, delta0);
   std::array<InterfaceHistory, kMaxJointPoints> h{};
   const Vec8d f = joint_force(e, law, kThickness, gather(e, x), h.data(), nullptr);
   double moment = 0.0;
