@@ -241,7 +241,20 @@ void Assembler::commit() { impl_->commit(); }
 InternalEnergies Assembler::energies() const { return impl_->energies(); }
 
 std::vector<double> Assembler::nodal_penalty_stiffness() const {
-  std::vector<double> k = impl_->contacts.nodal_stiffness_bound();
+  // A bonded joint's normal traction (N2) starts with slope pf in tension, pn in compression
+  // (interface_law.h): the nodes of a joint that can still open elastically get the larger of
+  // the two. The tangent at u = 0 sits on the compression branch, so the power iteration of the
+  // stable step does not see pf; without this, pf >> pn made the step too large (vault at
+  // pf = 10^4 GN/m, docs/vault_study.md).
+  const Impl& I = *impl_;
+  std::vector<double> node_penalty;
+  for (std::size_t j = 0; j < I.joints.size(); ++j) {
+    const InterfaceLaw& law = I.laws[I.joint_law[j]];
+    if (!I.joint_active[j] || !law.tension_bond()) continue;
+    if (node_penalty.empty()) node_penalty.assign(I.mesh.num_nodes(), 0.0);
+    for (int n : I.joints[j].nodes) node_penalty[n] = std::max(node_penalty[n], law.pf);
+  }
+  std::vector<double> k = I.contacts.nodal_stiffness_bound(node_penalty);
   k.resize(impl_->mass.size(), 0.0);
   return k;
 }

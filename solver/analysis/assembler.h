@@ -53,7 +53,9 @@ class Assembler {
   void commit();  // accept the trial histories of the last internal_force() call
 
   InternalEnergies energies() const;  // of the last internal_force() call
-  // Joint and contact stiffness bound per node (sum of penalties x area) for the stable step.
+  // Joint and contact stiffness bound per node [N/m] for the stable step: the largest penalty
+  // that can act at the node (pn, pt of every law; pf of its active bonded joints) x its
+  // boundary tributary area (ContactManager::nodal_stiffness_bound).
   std::vector<double> nodal_penalty_stiffness() const;
 
   // Output state of the last evaluation: Cauchy stress per triangle, interface states.

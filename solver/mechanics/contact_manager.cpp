@@ -283,11 +283,16 @@ ContactEnergies ContactManager::energies() const {
   return e;
 }
 
-std::vector<double> ContactManager::nodal_stiffness_bound() const {
+std::vector<double> ContactManager::nodal_stiffness_bound(const std::vector<double>& node_penalty) const {
+  if (!node_penalty.empty() && node_penalty.size() != static_cast<std::size_t>(mesh_.num_nodes()))
+    throw std::invalid_argument("contact: node_penalty has the wrong size");
   double p = 0.0;
   for (const InterfaceLaw& law : laws_) p = std::max({p, law.pn, law.pt});
   std::vector<double> k(mesh_.num_nodes(), 0.0);
-  for (const ContactBoundary::Node& n : boundary_.nodes) k[n.node] = p * n.tributary * thickness_;
+  for (const ContactBoundary::Node& n : boundary_.nodes) {
+    const double pn = node_penalty.empty() ? p : std::max(p, node_penalty[n.node]);
+    k[n.node] = pn * n.tributary * thickness_;
+  }
   return k;
 }
 

@@ -119,10 +119,12 @@ class ContactManager {
   const NodeSchedule& node_schedule() const { return schedule_; }
   const ContactBoundary& boundary() const { return boundary_; }
 
-  // Upper bound of the contact stiffness at every mesh node [N/m], for the stable time step:
-  // max(pn, pt) over the laws x the node's reference tributary length (half its two boundary
-  // edges) x thickness; 0 for interior nodes. A node pressed on one face gets at most this.
-  std::vector<double> nodal_stiffness_bound() const;
+  // Upper bound of the interface stiffness at every mesh node [N/m], for the stable time step:
+  // p x the node's reference tributary length (half its two boundary edges) x thickness, with
+  // p = max(pn, pt) over the laws, or node_penalty[node] [N/m^3] where that is larger (the
+  // caller's stiffer interfaces at that node: a bonded joint's tensile slope pf); 0 for interior
+  // nodes. A node pressed on one face gets at most this.
+  std::vector<double> nodal_stiffness_bound(const std::vector<double>& node_penalty = {}) const;
   double max_nodal_stiffness() const;
 
  private:

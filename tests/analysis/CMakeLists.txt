@@ -9,7 +9,8 @@ femdem_add_gtest(NAME test_analysis_verification LABEL verification SOURCES
   test_bridge_static_contact.cpp
   test_static_touch_anchor.cpp
   test_static_failure_message.cpp
-  test_static_relaxation.cpp)
+  test_static_relaxation.cpp
+  test_stable_time_step.cpp)
 femdem_add_gtest(NAME test_analysis_unit LABEL unit SOURCES
   test_forward_model_snapshot.cpp
   test_kinetic_damping.cpp

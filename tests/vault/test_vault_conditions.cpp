@@ -200,6 +200,33 @@ TEST(VaultConditionRun, AnInstabilityWithFiniteValuesIsCaughtByTheEnergyGuard) {
   EXPECT_LT(o.end_time, 0.08);  // stopped before the false crack
 }
 
+// Table 6's upper bound of p_f (10^4 GN/m, 183 x p_n): the bond's tensile slope governs the
+// stable step. Before it entered the estimate (Assembler::nodal_penalty_stiffness) the automatic
+// step was 7.45e-5 s and row 1 diverged at t = 0.020 s (536 steps; condition map point pf_high);
+// now the estimate is 7.8e-6 s and the vault stands, as at Table 6's p_f.
+TEST(VaultConditionRun, TheStiffestBondOfTableSixIsIntegratedStablyWithTheAutomaticStep) {
+  const VaultRunSettings s = default_run_settings();
+  const VaultCondition row1 = table5_conditions(Table5Reading::Adopted)[0];
+  VaultParameters p = table6_optimum();
+  p.pf = 1e13;  // [N/m^3]
+  {
+    Simulation sim(build_condition_model(row1, p, s));
+    ExplicitSolver probe(sim.model, sim.mesh, sim.assembler, sim.dofs, sim.loads, sim.model.analysis.dynamics);
+    // 2 / sqrt(2 k / m) of the stiffest bonded node alone is below 2 / sqrt(2 pn-k / m) by
+    // sqrt(p_f / p_n) = 13.5: the estimate must be at least 5 x below the one at Table 6's p_f.
+    Simulation ref(build_condition_model(row1, table6_optimum(), s));
+    ExplicitSolver ref_probe(ref.model, ref.mesh, ref.assembler, ref.dofs, ref.loads, ref.model.analysis.dynamics);
+    const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(2 * sim.mesh.num_nodes());
+    EXPECT_LT(5.0 * probe.critical_time_step(u0), ref_probe.critical_time_step(u0));
+  }
+  const ConditionOutcome o = evaluate_condition(row1, p, s);
+  EXPECT_FALSE(o.diverged);
+  EXPECT_FALSE(o.evaluation_failed);
+  EXPECT_EQ(o.observed_fulfil, 0);  // stands
+  EXPECT_TRUE(o.met);
+  EXPECT_GE(o.end_time, s.duration);  // ran to the end (the last step may pass it)
+}
+
 TEST(VaultConditionRun, ATimeStepAboveTheCriticalOneDivergesAndIsAFailedEvaluation) {
   // A real divergence: the fixed step 2e-4 s is 5.4 x the estimated critical step of the
   // default vault (3.7e-5 s, set by the joint penalties: docs/vault_study.md step 2), beyond
