@@ -10,7 +10,7 @@ with nu fixed at 0.15 (the landscape's setting), "3 par." = E, nu, rho (Table 3'
 
 Claims about the paper's setting (supports of the text, gravity only, static):
  G1 E and rho are nearly inseparable: |corr(E, rho)| >= 0.95 in the 3-parameter Ceres fit of
-    noise-free data (NOTES item 5). For two parameters a correlation r makes the principal
+    noise-free data (errata E12). For two parameters a correlation r makes the principal
     standard deviations differ by sqrt((1 + r) / (1 - r)): 0.95 means a factor 6 at least.
  G2 the combination the data determine is the amplitude rho E^k with k = d ln d / d ln E
     measured on the crown (-1 for a stone-only compliance, higher because the joints' share
@@ -24,7 +24,7 @@ Claims about the paper's setting (supports of the text, gravity only, static):
     combination, so its error is set by the weak direction: |1 + k| se(E) roughly).
  G5 the paper's Table 3 optimum (31.25 GPa, 0.144, 2437 kg/m3) cannot be told from the truth
     at the authors' noise level: its noise-free L1 misfit is below the L1 norm of the noise.
- T1 NOTES item 5 expects the authors' extra top load (-5000 N per top node) to make E and rho
+ T1 errata E12 expects the authors' extra top load (-5000 N per top node) to make E and rho
     "separable directly": the 2-parameter standard error of E with the top load (paper
     supports) is smaller than without. Our finding: it is larger (the top load's displacement
     pattern is that of the self-weight, correlation ~1 over the 78 data, so it acts as an

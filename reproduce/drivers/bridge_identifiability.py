@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Bridge identifiability (issue 6; NOTES item 5; errata E12, A12): which combinations of E and
+"""Bridge identifiability (issue 6; errata E12, A12): which combinations of E and
 rho do the 78 displacements determine?
 
 Experiment `bridge_identifiability` of reproduce/manifest.json:
@@ -22,10 +22,10 @@ Readings (each a model built by `femdem build bridge`, Table 2's values, plane s
                      time step 5e-6 s, Kelvin-Voigt eta = 1.2e6 Pa s (the authors' settings)
   authors_snapshot   authors' supports and top load, the same snapshot: the authors' own setting
 Static readings run in both modes; the snapshot readings (3 s per run) in full mode only.
-Contact detection is off in every run (bonded joints only): the static Newton stalls with it
-in the authors' variant and at E = 64 GPa (docs/bridge_parametric.md), and one rule for all
-cases keeps the landscape smooth; its effect at the true values is measured and reported
-(ident.<reading>.contact_effect, full mode).
+Contact detection is off in every run (bonded joints only, errata A14): one rule for all cases
+keeps the landscape smooth (the static Newton stalled with contact on in the authors' variant
+and at E = 64 GPa until e457e51 and 3a5a0a0; it now converges there too); its effect at the true
+values is measured and reported (ident.<reading>.contact_effect, full mode).
 
 For each reading:
  1. Landscape of the paper's objective (Eq. 1, natural log, errata E11) over (E, rho) with
@@ -460,7 +460,7 @@ def main() -> int:
                               r + "_contact")[0]
                 values[f"ident.{r}.contact_effect"] = (max(abs(a - b) for a, b in zip(on, truth[r]))
                                                        / max(abs(x) for x in truth[r]))
-            except RuntimeError as e:  # the static Newton stalls with contact in the authors' variant
+            except RuntimeError as e:  # a run that fails with contact on (stalled before e457e51)
                 print(f"{EXPERIMENT}: {r} with contact detection: {str(e)[-200:]}", file=sys.stderr)
                 values[f"ident.{r}.contact_effect_unavailable"] = 1.0
     for v in ("paper", "authors"):

@@ -19,20 +19,22 @@ Cases: both structure variants (E12: `paper_text` = clamped base, pinned sides, 
 (E10: `uniform_rms` = the authors' uniform +-2.5 % of the RMS, adopted; `gaussian_std` = the
 paper's text, Gaussian with sigma = 5 % of the std). The headline case (Table 3's values, Figures
 6 and 8) is the adopted reading: paper_text + uniform_rms; `--reading E12=authors_input` and
-`--reading E10=paper` select another one. The authors' variant runs without contact detection:
-with contact on, its static Newton stalls from the first load increment
-(docs/bridge_parametric.md); the effect of contact on the paper variant's data is measured
-(bid.paper_text.contact_effect_rel).
+`--reading E10=paper` select another one. The authors' variant runs without contact detection
+(as errata A14: one model over the whole search box); since e457e51 and 3a5a0a0 it also
+converges with contact on (4-5 Newton iterations, tests/analysis/test_bridge_static_contact.cpp).
+The effect of contact on the paper variant's data is measured
+(bid.paper_text.contact_effect_rel: 2.6e-4 of the largest displacement).
 
 Per variant and noise reading, with fixed seeds chosen before any run (never selected):
 1. noise-free data (per variant): GA + Ceres must recover the real values within 0.1 %;
 2. noisy data, noise seed 1 and GA seed 1: GA + Ceres; each error within 1.96 Ceres standard
    errors (the 95 % interval);
 3. a Monte Carlo over `--replicates` noise seeds (101, 102, ...; in quick mode for the
-   headline case only): Ceres from the shared start
-   X_GA of run 2 (population 2, 0 generations: the GA is not rerun per seed, which would cost
-   ~1800 forward solves each), giving mean, spread, the fraction of seeds within the paper's
-   errors, Ceres' standard errors against the spread, and where the paper's Table 3 falls.
+   headline case only): Ceres from the shared start X_GA of run 2 (population 2, 0
+   generations: the GA is not rerun per seed, which would cost ~900 forward solves each, 879 in
+   the headline full run, docs/bridge_identification.md), giving mean, spread, the fraction of
+   seeds within the paper's errors, Ceres' standard errors against the spread, and where the
+   paper's Table 3 falls.
 
 `--reuse` resumes an interrupted run: a problem whose file in --work-dir is identical and whose
 outputs are complete is read back instead of rerun (the results are the same by determinism;
@@ -253,7 +255,7 @@ def main() -> int:
     values.update(authors_settings_values(runs, head_noise))
     intervals = h["intervals"]
     # How much contact detection (neighbouring blocks not joined by mortar) changes the paper
-    # variant's data: the authors' variant has to run without it.
+    # variant's data: the authors' variant runs without it (errata A14).
     a = runs["contact_off"]["measurements"]
     b = runs["free_paper_text"]["measurements"]
     values["bid.paper_text.contact_effect_rel"] = max(

@@ -16,11 +16,12 @@ Newton solver (the builder's default analysis) found no equilibrium for the dry-
 in the first load step Newton stalled at a relative residual of order 1-100 and the step was
 cut 8 times (driver runs of 2026-12-12, before commit cccf2f1). That is no longer true: since
 the static solver falls back to dynamic relaxation with kinetic damping when Newton fails
-(docs/mechanics.md section 7), the static run of the same wall reaches 3 mm in 200 load steps
-(74 s CPU) and agrees with the dynamic reading (`--analysis dynamic`, 0.5 s, damping 20 1/s)
-within 4 % up to 1.5 mm (61.3 against 59.2 kN), then levels off higher (71.9 against 63.2 kN at
-3 mm: rate and damping effects on a frictional, path-dependent problem). The figures keep the
-dynamic run. In it, with damping alpha, every time table of the builder (pseudo-time [0, 1])
+(docs/mechanics.md section 7), the static run of the TU Eindhoven reading (`femdem build wall
+--reading tu-eindhoven-0.99x1.0`, 80 blocks) reaches 3 mm in 200 load steps (74 s CPU) and
+agrees with its dynamic reading (`--analysis dynamic`, 0.5 s, damping 20 1/s) within 4 % up to
+1.5 mm (61.3 against 59.2 kN), then levels off higher (71.9 against 63.2 kN at 3 mm: rate and
+damping effects on a frictional, path-dependent problem); the paper reading (this driver's
+default) was not measured statically. The figures keep the dynamic run. In it, with damping alpha, every time table of the builder (pseudo-time [0, 1])
 is stretched to [0, duration] s. The loading is quasi-static when the damping force on the moving mass is small
 against the reaction: its bound alpha * M * v_beam (M the wall's mass, v_beam the beam's
 horizontal speed) is reported as `wall.damping_force_bound` beside F, and the run's largest

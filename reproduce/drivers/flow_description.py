@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """Checks a flowchart step description kept next to the code (Figures 7 and 10) against that code.
 
-Experiments `bridge_objective_flowchart` (and later `vault_objective_flowchart`) of
-reproduce/manifest.json: the figure itself is drawn by reproduce/plots/flowchart.py; this driver
-checks that the description is valid and that every step's `code` reference (`file: function`
-with the file relative to solver/, or a bare name looked up in the `describes` file) names an
-existing file containing that name, so that a step whose code is renamed or removed is reported
-instead of drawn. A step may also list the command-line `options` that change it (e.g. the vault's
+Experiment `bridge_objective_flowchart` of reproduce/manifest.json (the driver of
+`vault_objective_flowchart`, drivers/vault_flowchart.py, uses its check_description): the
+figure itself is drawn by reproduce/plots/flowchart.py; this driver checks that the
+description is valid and that every step's `code` reference (`file: function` with the file
+relative to solver/, or a bare name looked up in the `describes` file) names an existing file
+containing that name, so that a step whose code is renamed or removed is reported instead of
+drawn. A step may also list the command-line `options` that change it (e.g. the vault's
 `--stress-average`, `--stability-rule` and the early exits `--collapse-energy`,
 `--early-exit-on-crack`): each must be named in the step's text and be registered (as the quoted
 name without the dashes) in the description's `options_in` file (relative to the repository), so

@@ -10,7 +10,7 @@
 //   "analysis": absent = the model file's own analysis; "static" = static equilibrium (the
 //              file's static settings); "explicit_snapshot" = explicit dynamics from rest, the
 //              displacements read at one instant, as the authors of the bridge study compared
-//              them (their Y runs were stopped and the frame at t = 0.0825 s read; NOTES item 5,
+//              them (their Y runs were stopped and the frame at t = 0.0825 s read;
 //              errata A12). With "explicit_snapshot":
 //     "snapshot_time" (required, > 0 [s]): the instant read. The run stops after
 //              n = ceil(T / dt) steps, at t_n = n dt >= T: choose a time step that divides T

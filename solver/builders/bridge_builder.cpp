@@ -156,7 +156,7 @@ OptionTable bridge_option_table(BridgeOptions& o) {
                {{"paper", BridgeOptions::JointParams::Paper}, {"authors", BridgeOptions::JointParams::Authors}},
                "paper: Table 2 (pn 2.98e11, pt 3e10, pf 1.41e10 N/m^3, mu 0.7, c 6e6, ft 2.1e8, fs 7.8e8 Pa, "
                "Gf 8.5 J/m^2); authors: actual.y joint set 1 (pn 2.98137e11, pt 2.98137e10, c 2e8, pf 1.41e13, "
-               "Gf 6)", "paper Table 2 with docs/model_format.md Sec. 5; NOTES item 3");
+               "Gf 6)", "paper Table 2 with docs/model_format.md Sec. 5; errata E05");
   const std::string from_set = "from --joint-params";
   t.add_optional("pn", o.pn, "N/M3", "normal penalty [N/m^3]", "paper Table 2", from_set);
   t.add_optional("pt", o.pt, "N/M3", "tangential penalty [N/m^3]", "paper Table 2", from_set);
@@ -170,7 +170,7 @@ OptionTable bridge_option_table(BridgeOptions& o) {
   // Supports and loads.
   t.add_choice("variant", o.variant, {{"paper", BridgeOptions::Variant::Paper}, {"authors", BridgeOptions::Variant::Authors}},
                "paper: clamped base, hinged (pinned) sides, gravity only; authors: base roller v_y = 0, side "
-               "rollers v_x = 0, -5000 N on every top-course corner node", "paper Sec. 3; NOTES item 5");
+               "rollers v_x = 0, -5000 N on every top-course corner node", "paper Sec. 3; errata E12");
   const std::vector<std::pair<std::string, Support>> supports{
       {"fixed", Support::Fixed}, {"pinned", Support::Pinned}, {"roller", Support::Roller}};
   t.add_optional_choice("base", o.base, supports, "support of the base nodes (y = 0); roller: v_y = 0",

@@ -16,7 +16,7 @@ struct OptionSpec {
   std::string name;     // without the leading "--"
   std::string metavar;  // what the value looks like, e.g. "M", "paper|authors"
   std::string help;     // meaning and unit
-  std::string source;   // where the default comes from (paper section, table, NOTES item...)
+  std::string source;   // where the default comes from (paper section, table, errata record...)
   std::function<std::string()> show;            // the current value, as text
   std::function<void(const std::string&)> set;  // parses and stores; throws std::invalid_argument
 };

@@ -48,7 +48,7 @@ double vault_vertical_soil_stress(const VaultOptions& o, double y) {
 OptionTable vault_option_table(VaultOptions& o) {
   OptionTable t;
   VaultGeometryOptions& g = o.geometry;
-  const std::string sec4 = "paper Sec. 4", notes8 = "reading, NOTES item 8";
+  const std::string sec4 = "paper Sec. 4", a04 = "reading, errata A04";
   t.add_positive("span", g.span, "M", "base width [m]", sec4);
   t.add_positive("rise", g.rise, "M", "height [m]", sec4);
   t.add_positive("crown-thickness", g.crown_thickness, "M", "thickness at the crown [m]", sec4);
@@ -58,20 +58,20 @@ OptionTable vault_option_table(VaultOptions& o) {
                {{"extrados", VaultGeometryOptions::Dimensions::Extrados},
                 {"intrados", VaultGeometryOptions::Dimensions::Intrados}},
                "whether span and rise are the extrados (outer) or intrados dimensions",
-               "our reading: extrados, so that the backfill height H = 8 m reaches the vault's top (" + notes8 + ")");
+               "our reading: extrados, so that the backfill height H = 8 m reaches the vault's top (" + a04 + ")");
   t.add_choice("thickness-law", g.thickness_law,
                {{"linear-angle", VaultGeometryOptions::ThicknessLaw::LinearAngle},
                 {"ogive-extrados", VaultGeometryOptions::ThicknessLaw::OgiveExtrados}},
                "linear-angle: thickness linear in the joint angle; ogive-extrados: the extrados is a second ogive",
-               "our reading (" + notes8 + ")");
+               "our reading (" + a04 + ")");
   t.add_double("ogive-centre-height", g.centre_height, "M",
                "height of the ogive arcs' centres above the springing line [m] (0: on the springing line)",
-               "our reading (" + notes8 + ")");
+               "our reading (" + a04 + ")");
   t.add_choice("opening", g.opening,
                {{"extrados", VaultGeometryOptions::Opening::Extrados},
                 {"intrados", VaultGeometryOptions::Opening::Intrados}, {"none", VaultGeometryOptions::Opening::None}},
                "crown opening: a V open towards the extrados (blocks touch at the intrados apex), towards the "
-               "intrados, or none", "our reading of the 'thin, angular opening' (" + notes8 + ")");
+               "intrados, or none", "our reading of the 'thin, angular opening' (reading, errata A05)");
   t.add_positive("opening-angle", g.opening_angle_deg, "DEG", "full angle of the crown V [degrees]", sec4 + " (20 deg)",
                  true);
   t.add_choice("mesh", g.mesh,
@@ -85,7 +85,7 @@ OptionTable vault_option_table(VaultOptions& o) {
   t.add_choice("penalty-units", o.penalty_units,
                {{"GN", VaultOptions::PenaltyUnits::GN}, {"MN", VaultOptions::PenaltyUnits::MN}},
                "unit of Table 6's penalties pn 54.68, pt 39.45, pf 9.75: GN/m (x 1e9 N/m^3) or MN/m (x 1e6)",
-               "NOTES item 3: Table 6 prints MN/m, its bounds are the bridge's GN/m values");
+               "errata E03: Table 6 prints MN/m, its bounds are the bridge's GN/m values");
   const std::string from_units = "Table 6 x --penalty-units";
   t.add_optional("pn", o.pn, "N/M3", "normal penalty [N/m^3]", "paper Table 6", from_units);
   t.add_optional("pt", o.pt, "N/M3", "tangential penalty [N/m^3]", "paper Table 6", from_units);
@@ -109,9 +109,9 @@ OptionTable vault_option_table(VaultOptions& o) {
   t.add_choice("analysis", o.analysis,
                {{"dynamic", VaultOptions::Analysis::Dynamic}, {"static", VaultOptions::Analysis::Static}},
                "dynamic: explicit run, kinetic energy decides stability; static: Newton equilibrium", "paper Sec. 4.1");
-  t.add_positive("duration", o.duration, "S", "dynamic: simulated time [s]", "our choice (not given, NOTES item 8)");
+  t.add_positive("duration", o.duration, "S", "dynamic: simulated time [s]", "our choice (not given, errata A07)");
   t.add_positive("load-ramp-time", o.load_ramp_time, "S", "dynamic: gravity and loads grow linearly over this time [s]",
-                 "our choice (not given, NOTES item 8)", true);
+                 "our choice (not given, errata A07)", true);
   t.add_positive("output-interval", o.output_interval, "S", "dynamic: time between output frames [s]", "our choice",
                  true);
   t.add_positive("time-step", o.time_step, "S", "dynamic: time step [s] (0: automatic)", "automatic", true);

@@ -20,7 +20,7 @@ struct VaultOptions {
   double E = 32e9, nu = 0.15, rho = 2300.0, gravity = 9.81;
 
   // Interfaces: Table 6 optimum. Penalties printed "MN/m" but bounded by the bridge's GN/m
-  // values (NOTES item 3): read in GN/m (x 1e9 N/m^3) by default.
+  // values (errata E03): read in GN/m (x 1e9 N/m^3) by default.
   enum class PenaltyUnits { GN, MN };
   PenaltyUnits penalty_units = PenaltyUnits::GN;
   std::optional<double> pn, pt, pf;  // [N/m^3] overrides

@@ -2,7 +2,7 @@
 // a pointed (ogival) arch of n quadrilateral blocks, thickness growing from t_c at the crown to
 // t_b at the springings, with a V-shaped "thin angular opening" at the crown. The paper gives
 // the base width 15 m, height 8 m, t_c 0.5 m, t_b 1 m, a 20 degree opening and 16 blocks, but
-// not how the ogive is drawn (NOTES item 8); every reading below is an option
+// not how the ogive is drawn (errata A04, A05); every reading below is an option
 // (docs/structures.md, "Buried ogival vault").
 //
 // Construction (right half; the left half is its mirror image):

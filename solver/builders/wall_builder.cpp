@@ -41,12 +41,11 @@ WallDimensions wall_dimensions(const WallOptions& o) {
 
 OptionTable wall_option_table(WallOptions& o) {
   OptionTable t;
-  const std::string notes4 = "NOTES item 4";
-  t.add_choice("reading", o.reading,
+    t.add_choice("reading", o.reading,
                {{"paper-1.08x0.9", WallOptions::Reading::Paper}, {"tu-eindhoven-0.99x1.0", WallOptions::Reading::TuEindhoven}},
                "paper: 18 courses of 220 x 60 mm bricks (mortar included), 1.08 m high x 0.9 m wide; tu-eindhoven: "
                "990 mm wide, 16 active courses of 210 x 52 mm bricks + 10 mm joints (220 x 62 mm), 0.992 m high",
-               "paper Sec. 2; Raijmakers & Vermeltfoort 1992, Lourenco 1996 (" + notes4 + ")");
+               "paper Sec. 2; Raijmakers & Vermeltfoort 1992, Lourenco 1996 (errata E13)");
   t.add_optional("width", o.width, "M", "wall width [m]", "from --reading", "0.9 / 0.99 (reading)");
   t.add_optional("brick-length", o.brick_length, "M", "brick length including one joint [m]", "paper Sec. 2",
                  "0.22");
@@ -55,7 +54,7 @@ OptionTable wall_option_table(WallOptions& o) {
   t.add_optional("courses", o.courses, "N", "number of brick courses", "1.08 m / 60 mm; 16 active TU courses",
                  "18 / 16 (reading)");
   t.add_positive("thickness", o.thickness, "M", "out-of-plane thickness, plane stress [m]",
-                 "TU Eindhoven walls are 100 mm thick (" + notes4 + ")");
+                 "TU Eindhoven walls are 100 mm thick (errata E13, A01)");
   t.add_positive("E", o.E, "PA", "Young's modulus of the bricks [Pa]", "paper Table 1");
   t.add_double("nu", o.nu, "NU", "Poisson's ratio [-]", "paper Table 1");
   t.add_positive("rho", o.rho, "KG/M3", "density [kg/m^3]", "paper Table 1");

@@ -1,7 +1,7 @@
 // `femdem build wall`: the TU Eindhoven shear wall of Bravo & Perez-Aparicio (2023), Section 2,
 // Table 1: dry-jointed bricks in running bond on a fixed base, a rigid top beam that first
 // applies a vertical pre-compression, is then locked vertically, and is then pushed
-// horizontally. Two geometric readings (NOTES item 4): the paper's 1.08 m high x 0.9 m wide
+// horizontally. Two geometric readings (errata E13): the paper's 1.08 m high x 0.9 m wide
 // wall of 220 x 60 mm bricks, and the tested TU Eindhoven walls (Raijmakers & Vermeltfoort
 // 1992; Lourenco 1996), 990 mm wide, of 210 x 52 mm bricks with 10 mm joints.
 #pragma once

@@ -11,7 +11,7 @@
 //                        optional g (9.81), area (1),            loaded by its weight and a top force F:
 //                        top_force (0)                           u(y) = -[rho g (L y - y^2/2) / E + F y / (E A)]
 // The column (Timoshenko & Goodier, "Theory of Elasticity", 3rd ed., Art. 98, one-dimensional
-// form) reproduces the bridge's rho/E valley (NOTES item 5): with F = 0 the data fix rho/E only,
+// form) reproduces the bridge's rho/E valley (errata E12): with F = 0 the data fix rho/E only,
 // with F != 0 they fix E and rho separately.
 #pragma once
 #include <memory>

@@ -1,5 +1,5 @@
 // Options of the bounded real-coded genetic algorithm, named and defaulted after MATLAB's `ga`
-// (Global Optimization Toolbox, optimoptions('ga')), which the paper used (NOTES item 7):
+// (Global Optimization Toolbox, optimoptions('ga')), which the paper used (errata E08, E09):
 //
 //   MATLAB option          here                    default
 //   PopulationSize         population_sizes        50 if n_vars <= 5, else 200; a list = sub-populations

@@ -1,4 +1,4 @@
-// Seeded noise models for synthetic measurements (NOTES item 6: the paper and the authors' code
+// Seeded noise models for synthetic measurements (errata E10: the paper and the authors' code
 // disagree, so both are available).
 //
 //   gaussian_std  (paper, Section 3.2: "a random noise level of 5% is applied to the standard

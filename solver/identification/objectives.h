@@ -2,7 +2,7 @@
 // model's outputs. Any callable of this type is a valid (plug-in) objective.
 //
 //   paper_eq1         f_v = ln( sum_i |d_ex_i - d_i| + eps )        paper Eq. 1 and the f_v below it
-//   authors_l2_log10  f_v = log10( ||d_ex - d||_2 + eps )            the authors' funcost.m (NOTES item 6)
+//   authors_l2_log10  f_v = log10( ||d_ex - d||_2 + eps )            the authors' funcost.m (errata E11)
 //   log_sum_outputs   f_v = ln( sum_i out_i + eps )                  paper Eq. 4 (vault: out_i >= 0 per condition)
 //   first_output      f_v = out_0                                    the model computes its own objective
 //   half_chi_square   f_v = 1/2 sum_i ((d_i - d_ex_i) / sigma_i)^2    the least-squares cost of the refinement

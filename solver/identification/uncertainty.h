@@ -17,7 +17,7 @@
 // covariance reports no variance at all, so the standard errors of the parameters that enter it
 // are then lower bounds, not estimates; the report says so. Example: the bridge under gravity
 // with linear response, where d depends on rho / E only, so v ~ (1, 0, 1) / sqrt(2) in
-// (E, nu, rho) (NOTES item 5).
+// (E, nu, rho) (errata E12).
 #pragma once
 #include <string>
 #include <vector>

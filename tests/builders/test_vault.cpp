@@ -1,4 +1,4 @@
-// The ogival vault builder: 16 blocks, the documented geometric readings (NOTES item 8) and
+// The ogival vault builder: 16 blocks, the documented geometric readings (errata A04, A05) and
 // Eq. 3's loads (paper Section 4).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The Eindhoven wall builder: both geometric readings (NOTES item 4), the running bond, and the
+// The Eindhoven wall builder: both geometric readings (errata E13), the running bond, and the
 // loading history of the rigid top beam (paper Section 2).
 #include <gtest/gtest.h>
 

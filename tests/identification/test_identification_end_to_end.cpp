@@ -1,6 +1,6 @@
 // Verification of a whole identification run (problem -> GA -> refinement -> uncertainty) on
 // the built-in self-weight column, the one-dimensional analogue of the bridge's rho/E problem
-// (NOTES item 5): u(y) = -[rho g (L y - y^2/2) / E + F y / (E A)].
+// (errata E12): u(y) = -[rho g (L y - y^2/2) / E + F y / (E A)].
 //  - Noise-free data and a top force F: the run recovers E and rho to 1e-6 relative.
 //  - Gravity only (F = 0): the data determine rho / E alone. The run must flag the direction
 //    (1, 1)/sqrt(2) in scaled (E, rho) as not determined, and still fit the data.

@@ -68,11 +68,11 @@ if(TARGET femdem)
   # disappears or a new one appears.
   femdem_repro_driver_and_claims(bridge_parametric C2,C4,C5)
 
-  # Identifiability of E and rho from the bridge displacements (issue 6, NOTES item 5): the
+  # Identifiability of E and rho from the bridge displacements (issue 6, errata E12): the
   # driver in quick mode (the three static readings, about 70 solver runs and 6 small Ceres
   # problems, 20-40 s), then its claims (reproduce/checks/bridge_identifiability_claims.py:
   # G1-G5 about the paper's setting, V1-V4 verification of the experiment, S4 Table 3 in the
-  # paper's setting). T1, NOTES item 5's expectation that the authors' top load separates E and
+  # paper's setting). T1, errata E12's expectation that the authors' top load separates E and
   # rho, is an expected finding (it does not: docs/bridge_identifiability.md); S3 needs the
   # full run's snapshot readings.
   femdem_repro_driver_and_claims(bridge_identifiability T1)
