@@ -73,7 +73,8 @@ def f_v(result: dict, required: list[int]) -> float | None:
 
     The runs are those of the CLI's reading; a row whose required flag is the same keeps the
     CLI's out_i; a row whose flag differs gets the adopted rule (errata E15) for the other flag,
-    with the run's own settings (stable_energy, sigma_u, out_scale). The literal rule does not
+    with the run's own settings (stable_energy, sigma_u and the energy / stress factors of its
+    out_i scaling, E15: energy_out_scale, stress_out_scale). The literal rule does not
     depend on the flag. None if an evaluation failed (a diverged run has no out_i)."""
     st = result["settings"]
     total = 0.0
@@ -86,9 +87,9 @@ def f_v(result: dict, required: list[int]) -> float | None:
             continue
         elif c["type"] == 0:
             ke = c["kinetic_energy"]
-            total += (ke if req == 0 else st["stable_energy"] - ke) * st["out_scale"]
+            total += (ke if req == 0 else st["stable_energy"] - ke) * st["energy_out_scale"]
         else:
-            total += abs(st["sigma_u"] - c["sigma_mx"]) * st["out_scale"]
+            total += abs(st["sigma_u"] - c["sigma_mx"]) * st["stress_out_scale"]
     return math.log(total + 1e-16)  # Eq. 4 (errata E11: natural log, 1e-16 as in the CLI)
 
 

@@ -14,24 +14,34 @@ the paper (E09). The readings of one condition run:
     parameter set meeting all six conditions is known. Same run protocol and time step otherwise
     (ramp 0.1 s, run 0.2 s, 0.5 x the critical step, final-energy stability rule,
     triangle-maximum stress).
+  * allsix_normalized (errata A18 with E15=normalized): the allsix runs with dimensionless out_i
+    terms (E_c / 10 J, (10 J - E_c) / 10 J, |sigma_u - sigma_mx| / sigma_u) instead of the
+    paper's 1e-11 for J and Pa alike, so that Eq. 4 weighs a stress and an energy shortfall of
+    the same fraction of its limit alike. The verdicts are those of allsix; only the GA's
+    landscape changes.
 Per reading its own population / generation limit / seeds (--<reading>-population ...: an
-individual costs ~50 x more CPU on the fine mesh).
+individual costs ~50 x more CPU on the fine mesh; 0 seeds skip a reading).
 
 Reported: `table6.min.*`, `table6.max.*` (the bounds used), `table6.opt.*` (the best point of the
 default reading's first seed; the paper's optimum is not unique, so the rows are `info`),
 `fig11.convergence_generation` (that seed's last improvement), and without reference rows, per
-reading R (`vault.id.*` for default, `vault.id.allsix.*`): each seed's best f_v, conditions met,
+reading R (`vault.id.*` for default, `vault.id.allsix.*`, `vault.id.allsix_normalized.*`): each
+seed's best f_v, conditions met,
 whether all six are met, generations, evaluations, wall time and best point, the number of
 distinct parameter sets found that meet all six, and the spread (min, max; also relative to
 Table 6's bounds, 0 = lower, 1 = upper bound) of each parameter over those sets (over the seeds'
-best points when none was found, flagged by `spread_is_of_satisfying_sets` = 0); for allsix
-also (full mode) how many conditions Table 6's optimum meets in that reading. Series `best` / `mean` (default,
-first seed) and `best_allsix` / `mean_allsix` feed Figure 11; Table 6 with both readings beside
-the paper's is printed as Markdown to the driver's log and written to <work-dir>/table6.md.
+best points when none was found, flagged by `spread_is_of_satisfying_sets` = 0); for the all-six
+runs also (full mode) how many conditions Table 6's optimum meets in that reading (the scaling
+does not change a verdict). Series `best` / `mean` (default, first seed), `best_allsix` /
+`mean_allsix` and `best_allsix_normalized` / `mean_allsix_normalized` feed Figure 11 (the
+normalized f_v is on another scale: ln of a sum of fractions); Table 6 with every reading run
+beside the paper's is printed as Markdown to the driver's log and written to
+<work-dir>/table6.md.
 
     /usr/bin/python3 reproduce/drivers/vault_identification.py --results out.json --mode quick \
         --work-dir /tmp/w --femdem build/solver/cli/femdem --population 6 --generations 1 --seeds 1 \
-        --allsix-population 2 --allsix-generations 0 --allsix-seeds 1
+        --allsix-population 2 --allsix-generations 0 --allsix-seeds 1 \
+        --allsix-normalized-population 2 --allsix-normalized-generations 0 --allsix-normalized-seeds 1
 """
 from __future__ import annotations
 
@@ -49,7 +59,9 @@ EXPERIMENT = "vault_identification"
 NAMES = ["p_n", "p_t", "mu", "c", "p_f", "G_f"]
 # The condition-run options of each reading (errata A18 for allsix; docs/vault_study.md section 4).
 ALLSIX = ["--mesh", "max-size", "--mesh-size", "0.26", "--mass-damping", "1"]
-READINGS = {"default": [], "allsix": ALLSIX}
+NORMALIZED = ["--out-scale", "normalized"]  # errata E15, dimensionless out_i
+READINGS = {"default": [], "allsix": ALLSIX, "allsix_normalized": ALLSIX + NORMALIZED}
+ALLSIX_READINGS = ("allsix", "allsix_normalized")
 LIMIT = math.log(1e-16)  # Eq. 4 when all conditions are met
 
 
@@ -125,7 +137,7 @@ def paper_optimum() -> dict[str, str]:
 def table6_markdown(runs: dict[str, list[dict]], spreads: dict[str, dict]) -> str:
     paper = paper_optimum()
     units = runs["default"][0]["parameter_units"]
-    cols = [r for r in ("default", "allsix") if r in runs]
+    cols = [r for r in READINGS if r in runs]
     head = "| parameter | unit | Min. | Max. | paper Opt. | " + " | ".join(
         f"ours {r} (seed 1) | {r}: spread over {len(runs[r])} seeds" for r in cols) + " |"
     lines = [head, "|---" * (5 + 2 * len(cols)) + "|"]
@@ -152,6 +164,10 @@ def main() -> int:
     ap.add_argument("--allsix-population", type=int, default=10)
     ap.add_argument("--allsix-generations", type=int, default=5)
     ap.add_argument("--allsix-seeds", type=int, default=3, help="0: skip the allsix reading")
+    ap.add_argument("--allsix-normalized-population", type=int, default=10)
+    ap.add_argument("--allsix-normalized-generations", type=int, default=5)
+    ap.add_argument("--allsix-normalized-seeds", type=int, default=0,
+                    help="0: skip the allsix_normalized reading")
     ap.add_argument("--threads", type=int, default=0)
     args = ap.parse_args()
     readings = parse_readings(args.reading)
@@ -166,9 +182,14 @@ def main() -> int:
 
     runs = {"default": identify(args.femdem, work, "default", table5, args.population, args.generations,
                                 args.seeds, args.threads)}
-    if args.allsix_seeds > 0:
-        runs["allsix"] = identify(args.femdem, work, "allsix", table5, args.allsix_population,
-                                  args.allsix_generations, args.allsix_seeds, args.threads)
+    budgets = {"allsix": (args.allsix_population, args.allsix_generations, args.allsix_seeds),
+               "allsix_normalized": (args.allsix_normalized_population, args.allsix_normalized_generations,
+                                     args.allsix_normalized_seeds)}
+    for reading in ALLSIX_READINGS:
+        population, generations, seeds = budgets[reading]
+        if seeds > 0:
+            runs[reading] = identify(args.femdem, work, reading, table5, population, generations, seeds,
+                                     args.threads)
 
     first = runs["default"][0]
     values: dict[str, float] = {}
@@ -194,19 +215,24 @@ def main() -> int:
                                 "x_label": "generation", "y_label": "f_v", "label": f"mean ({reading}, seed 1)"}
     assumptions = ["E03", "E06", "E09", "E11", "E15", "A07", "A11", f"E01: Table 5 reading {table5}",
                    f"E02: Table 5 reading {table5}"]
-    if "allsix" in runs:
-        spreads["allsix"] = summarise("vault.id.allsix", runs["allsix"], values, None)
+    for reading in (r for r in ALLSIX_READINGS if r in runs):
+        prefix = f"vault.id.{reading}"
+        spreads[reading] = summarise(prefix, runs[reading], values, None)
         for k, name in enumerate(NAMES):
-            values[f"vault.id.allsix.opt.{name}"] = runs["allsix"][0]["best_x"][k]
-        values["vault.id.allsix.convergence_generation"] = last_improvement(runs["allsix"][0]["history"])
-    if "allsix" in runs and args.mode == "full":
-        # Does the paper's optimum meet the conditions in this reading? (one extra individual;
-        # full mode only, to keep the quick mode's addition small)
+            values[f"{prefix}.opt.{name}"] = runs[reading][0]["best_x"][k]
+        values[f"{prefix}.convergence_generation"] = last_improvement(runs[reading][0]["history"])
+        values[f"{prefix}.energy_out_scale"] = runs[reading][0]["settings"]["energy_out_scale"]
+        values[f"{prefix}.stress_out_scale"] = runs[reading][0]["settings"]["stress_out_scale"]
+        assumptions.append(f"A18: {reading} reading " + " ".join(READINGS[reading]))
+    if "allsix_normalized" in runs:
+        assumptions.append("E15: normalized out_i scaling (allsix_normalized reading)")
+    if any(r in runs for r in ALLSIX_READINGS) and args.mode == "full":
+        # Does the paper's optimum meet the conditions in the all-six reading? (one extra
+        # individual; full mode only, to keep the quick mode's addition small; the out_i scaling
+        # changes no verdict, so one run answers for both all-six readings)
         res = run_json([args.femdem, "vault", "conditions", "--table5", table5] + ALLSIX,
                        os.path.join(work, "conditions_allsix_table6_optimum.json"))
         values["vault.id.allsix.table6_optimum.conditions_met"] = sum(c["met"] for c in res["conditions"])
-    if "allsix" in runs:
-        assumptions.append("A18: allsix reading " + " ".join(ALLSIX))
     table = table6_markdown(runs, spreads)
     print("Table 6, ours beside the paper's (GA units: penalties GN/m, c MPa)\n\n" + table)
     with open(os.path.join(work, "table6.md"), "w", encoding="utf-8") as f:
@@ -215,10 +241,10 @@ def main() -> int:
                   assumptions=assumptions,
                   provenance={"population": args.population, "generations": args.generations,
                               "seeds": args.seeds, "settings": first["settings"],
-                              "allsix": {"population": args.allsix_population,
-                                         "generations": args.allsix_generations, "seeds": args.allsix_seeds,
-                                         "options": ALLSIX,
-                                         "settings": runs["allsix"][0]["settings"] if "allsix" in runs else None},
+                              **{r: {"population": budgets[r][0], "generations": budgets[r][1],
+                                     "seeds": budgets[r][2], "options": READINGS[r],
+                                     "settings": runs[r][0]["settings"] if r in runs else None}
+                                 for r in ALLSIX_READINGS},
                               "wall_seconds": round(time.time() - t0, 1)})
     sys.stderr.write(f"{EXPERIMENT}: done in {time.time() - t0:.1f} s\n")
     return 0

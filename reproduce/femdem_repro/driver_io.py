@@ -82,6 +82,7 @@ VAULT_READING_FLAGS: dict[tuple[str, str], list[str]] = {
     ("E03", "table6_mn"): ["--penalty-units", "MN"],
     ("E06", "c_kpa"): ["--c", "11570"],
     ("E15", "literal"): ["--out-rule", "literal"],
+    ("E15", "normalized"): ["--out-scale", "normalized"],
     ("A11", "von_mises"): ["--stress-measure", "von_mises"],
     ("A11", "tresca"): ["--stress-measure", "tresca"],
 }

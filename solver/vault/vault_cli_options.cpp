@@ -46,6 +46,10 @@ builders::OptionTable vault_cli_option_table(VaultCliOptions& o, VaultSubcommand
              ours);
   t.add_choice("out-rule", s.out_rule, {{"adopted", OutRule::Adopted}, {"literal", OutRule::Literal}},
                "out_i rules of Figure 10", "errata E15");
+  t.add_choice("out-scale", s.out_scaling, {{"paper", OutScale::Paper}, {"normalized", OutScale::Normalized}},
+               "scale of the out_i terms: paper (energies [J] and stresses [Pa] x 1e-11) or normalized "
+               "(E_c / 10 J, |sigma_u - sigma_mx| / sigma_u: dimensionless, vault_conditions.h)",
+               "errata E15");
   t.add({"ft-rule", "c|PA", "joint tensile strength: c (f_t = c) or a value [Pa] (overrides --ft)",
          "builder default f_t = c (docs/structures.md)", [&o]() { return o.ft_rule; },
          [&o](const std::string& v) { o.ft_rule = v; }});
@@ -132,6 +136,8 @@ nlohmann::json settings_json(const VaultRunSettings& s) {
           {"stability_rule", to_string(s.stability_rule)}, {"growth_factor", s.growth_factor}, {"stress_max_over_run", s.stress_max_over_run},
           {"stable_energy", s.stable_energy}, {"sigma_u", s.sigma_u}, {"collapse_energy", s.collapse_energy},
           {"early_exit_on_crack", s.early_exit_on_crack}, {"out_scale", s.out_scale},
+          {"out_scaling", to_string(s.out_scaling)}, {"energy_out_scale", energy_out_scale(s)},
+          {"stress_out_scale", stress_out_scale(s)},
           {"out_rule", s.out_rule == OutRule::Adopted ? "adopted" : "literal"},
           {"ft", s.ft ? nlohmann::json(*s.ft) : nlohmann::json("c")},
           {"mesh", s.vault.geometry.mesh == builders::VaultGeometryOptions::Mesh::Minimal ? "minimal" : "max-size"},

@@ -194,17 +194,28 @@ std::string run_settings_problem(const VaultRunSettings& s) {
   return "";
 }
 
+const char* to_string(OutScale s) { return s == OutScale::Paper ? "paper" : "normalized"; }
+
+double energy_out_scale(const VaultRunSettings& s) {
+  return s.out_scaling == OutScale::Paper ? s.out_scale : 1.0 / s.stable_energy;
+}
+
+double stress_out_scale(const VaultRunSettings& s) {
+  return s.out_scaling == OutScale::Paper ? s.out_scale : 1.0 / s.sigma_u;
+}
+
 double condition_out(const VaultCondition& c, double kinetic_energy, double sigma_mx, const VaultRunSettings& s) {
   const bool unstable = kinetic_energy >= s.stable_energy;
   const bool cracked = sigma_mx >= s.sigma_u;
+  const double ke_scale = energy_out_scale(s), stress_scale = stress_out_scale(s);
   if (s.out_rule == OutRule::Literal) {  // the printed rules only (errata E15, other reading)
-    if (c.type == 0) return unstable ? kinetic_energy * s.out_scale : 0.0;
-    return cracked ? 0.0 : (s.sigma_u - sigma_mx) * s.out_scale;
+    if (c.type == 0) return unstable ? kinetic_energy * ke_scale : 0.0;
+    return cracked ? 0.0 : (s.sigma_u - sigma_mx) * stress_scale;
   }
   const int observed = c.type == 0 ? (unstable ? 1 : 0) : (cracked ? 1 : 0);
   if (observed == c.fulfil) return 0.0;
-  if (c.type == 0) return (c.fulfil == 0 ? kinetic_energy : s.stable_energy - kinetic_energy) * s.out_scale;
-  return std::abs(s.sigma_u - sigma_mx) * s.out_scale;
+  if (c.type == 0) return (c.fulfil == 0 ? kinetic_energy : s.stable_energy - kinetic_energy) * ke_scale;
+  return std::abs(s.sigma_u - sigma_mx) * stress_scale;
 }
 
 ConditionOutcome evaluate_condition(const VaultCondition& condition, const VaultParameters& params,
@@ -316,9 +327,10 @@ ConditionOutcome evaluate_condition(const VaultCondition& condition, const Vault
     const double e_eff = out.kinetic_energy < settings.stable_energy
                              ? out.kinetic_energy
                              : settings.stable_energy * std::min(1.0, growth / settings.growth_factor);
-    if (settings.out_rule == OutRule::Literal) out.out = unstable ? out.kinetic_energy * settings.out_scale : 0.0;
+    const double ke_scale = energy_out_scale(settings);
+    if (settings.out_rule == OutRule::Literal) out.out = unstable ? out.kinetic_energy * ke_scale : 0.0;
     else if (out.met) out.out = 0.0;
-    else out.out = (condition.fulfil == 0 ? out.kinetic_energy : settings.stable_energy - e_eff) * settings.out_scale;
+    else out.out = (condition.fulfil == 0 ? out.kinetic_energy : settings.stable_energy - e_eff) * ke_scale;
   }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -28,6 +28,9 @@
 //        type 1, required intact, found cracked    -> (sigma_mx - sigma_u) [Pa] 1e-11
 //      The literal reading (E15=literal) applies the printed rules only: type 0 -> E_c 1e-11 when
 //      unstable, else 0; type 1 -> 0 when cracked, else (sigma_u - sigma_mx) 1e-11.
+//      Scaling (errata E15, OutScale): the printed factor 1e-11 for energies in J and stresses in
+//      Pa alike (default), or dimensionless terms (E15=normalized): energies / E_lim (10 J),
+//      stresses / sigma_u (10 MPa), so that a violation by a fraction of either limit counts alike.
 //   f_v = ln(sum_i out_i + 1e-16) (Eq. 4, natural log: errata E11); all conditions met -> ln 1e-16.
 #pragma once
 #include <array>
@@ -98,6 +101,18 @@ const char* to_string(StressAverage a);
 
 enum class OutRule { Adopted, Literal };  // errata E15
 
+// The scale of the out_i terms (errata E15: the paper prints 1e-11 for E_c and says the stress
+// difference is "also scaled" without a factor).
+//   Paper: every term x out_scale (1e-11), energies in J and stresses in Pa: a 1 Pa stress
+//     shortfall weighs like a 1 J energy one, so a crushing row (10^4-10^6 Pa short) outweighs a
+//     stability row (a few J short) by 10^3-10^6 (default, the adopted reading of E15).
+//   Normalized: energies / stable_energy (E_lim = 10 J) and stresses / sigma_u: the penalties
+//     become E_c / E_lim, (E_lim - E_c) / E_lim and |sigma_u - sigma_mx| / sigma_u, so a violation
+//     by the same fraction of its limit counts the same (E15, other reading). Eq. 4 is unchanged:
+//     all rows met still give ln 1e-16.
+enum class OutScale { Paper, Normalized };
+const char* to_string(OutScale s);
+
 // How a stability row's verdict is read from the kinetic energy (issue 7, point 3).
 //   FinalEnergy: unstable iff E_c >= stable_energy at the end of the run (or at the collapse
 //     exit): the paper's "kinetic energy below 10 J" read at one instant (default).
@@ -132,7 +147,9 @@ struct VaultRunSettings {
                                          //     stability threshold
   bool early_exit_on_crack = true;       // early exit of a crushing run once sigma_mx >= sigma_u
   double out_scale = 1e-11;              // Section 4.1: out = E_c 1e-11, stress difference likewise
+                                         //     (OutScale::Paper)
   OutRule out_rule = OutRule::Adopted;
+  OutScale out_scaling = OutScale::Paper;  // errata E15: the factor above, or dimensionless terms
   StabilityRule stability_rule = StabilityRule::FinalEnergy;
   double growth_factor = 2.0;            // GrowingEnergy: envelope ratio of the hold's halves
   // When set, the joint tensile strength f_t [Pa]; unset: f_t = c (the builder's default).
@@ -205,6 +222,12 @@ struct LargestStress {
 };
 LargestStress largest_stress(const Mesh& mesh, const std::vector<std::array<double, 3>>& stress,
                              const std::vector<double>& szz, StressMeasure measure, StressAverage average);
+
+// The factors of step 6 per kind of term (OutScale): out_i = (energy in J) x energy_out_scale or
+// (stress in Pa) x stress_out_scale. Paper: both out_scale; Normalized: 1 / stable_energy [1/J]
+// and 1 / sigma_u [1/Pa].
+double energy_out_scale(const VaultRunSettings& settings);
+double stress_out_scale(const VaultRunSettings& settings);
 
 // Step 6 alone, from a run's observations.
 double condition_out(const VaultCondition& condition, double kinetic_energy, double sigma_mx,

@@ -70,6 +70,31 @@ TEST(VaultCommand, StressAverageBlockIsAcceptedAndRecorded) {
   EXPECT_EQ(run("vault conditions --stress-average patch"), 2);
 }
 
+TEST(VaultCommand, NormalizedOutScaleDividesByTheLimits) {
+  // The same two runs (Table 6's optimum, rows 3 and 5: both unmet, errata E15) with the paper's
+  // 1e-11 and with the dimensionless scaling: the verdicts are equal and each out_i is
+  // |sigma_u - sigma_mx| / sigma_u or (10 J - E_c) / 10 J of the run's own observations.
+  const fs::path paper = scratch_dir() / "out_paper.json", norm = scratch_dir() / "out_normalized.json";
+  fs::remove(paper);
+  fs::remove(norm);
+  ASSERT_EQ(run("vault conditions --rows 3,5 --json " + paper.string()), 0);
+  ASSERT_EQ(run("vault conditions --rows 3,5 --out-scale normalized --json " + norm.string()), 0);
+  const nlohmann::json p = read_json(paper), n = read_json(norm);
+  EXPECT_EQ(p["settings"]["out_scaling"], "paper");
+  EXPECT_EQ(n["settings"]["out_scaling"], "normalized");
+  const nlohmann::json& c3 = n["conditions"][0];
+  const nlohmann::json& c5 = n["conditions"][1];
+  ASSERT_FALSE(c3["met"].get<bool>());
+  ASSERT_FALSE(c5["met"].get<bool>());
+  EXPECT_EQ(c3["fulfil_observed"], p["conditions"][0]["fulfil_observed"]);
+  EXPECT_EQ(c5["fulfil_observed"], p["conditions"][1]["fulfil_observed"]);
+  // 1e-15 relative: round-off of one subtraction and one division.
+  EXPECT_NEAR(c3["out"].get<double>(), (10e6 - c3["sigma_mx"].get<double>()) / 10e6, 1e-15);
+  EXPECT_NEAR(c5["out"].get<double>(), (10.0 - c5["kinetic_energy"].get<double>()) / 10.0, 1e-15);
+  EXPECT_DOUBLE_EQ(p["conditions"][0]["out"].get<double>(), (10e6 - c3["sigma_mx"].get<double>()) * 1e-11);
+  EXPECT_EQ(run("vault conditions --out-scale percent"), 2);
+}
+
 TEST(VaultCommand, BadOptionsAreUsageErrors) {
   const fs::path out = scratch_dir() / "bad.json";
   fs::remove(out);

@@ -67,6 +67,40 @@ TEST(VaultOut, LiteralRulesAreThePrintedOnes) {
   EXPECT_DOUBLE_EQ(condition_out(cond(1, 0), 0.0, 4e6, s), 6e6 * 1e-11);
 }
 
+TEST(VaultOut, NormalizedScalingIsDimensionless) {
+  VaultRunSettings s;  // E_lim = 10 J, sigma_u = 10 MPa (Section 4.1, Table 4)
+  s.out_scaling = OutScale::Normalized;
+  EXPECT_EQ(energy_out_scale(s), 1.0 / 10.0);  // [1/J]
+  EXPECT_EQ(stress_out_scale(s), 1.0 / 10e6);  // [1/Pa]
+  // Met rows stay 0, whatever the scaling.
+  EXPECT_EQ(condition_out(cond(0, 0), 9.99, 0.0, s), 0.0);
+  EXPECT_EQ(condition_out(cond(1, 1), 0.0, 10e6, s), 0.0);
+  // Required stable, found unstable: E_c / E_lim.
+  EXPECT_DOUBLE_EQ(condition_out(cond(0, 0), 25.0, 0.0, s), 2.5);
+  // Required unstable, found stable: (E_lim - E_c) / E_lim.
+  EXPECT_DOUBLE_EQ(condition_out(cond(0, 1), 4.0, 0.0, s), 0.6);
+  // Crushing: |sigma_u - sigma_mx| / sigma_u, both directions.
+  EXPECT_DOUBLE_EQ(condition_out(cond(1, 1), 0.0, 7e6, s), 0.3);
+  EXPECT_DOUBLE_EQ(condition_out(cond(1, 0), 0.0, 12e6, s), 0.2);
+  // The point of the reading: a shortfall of 10 % of either limit weighs the same (with the
+  // paper's 1e-11 the stress one, 1e6 Pa, is 1e6 times the energy one, 1 J).
+  const double energy_short = condition_out(cond(0, 1), 9.0, 0.0, s);
+  const double stress_short = condition_out(cond(1, 1), 0.0, 9e6, s);
+  EXPECT_NEAR(energy_short, stress_short, 1e-15);  // 0.1 each, up to round-off of 9/10 and 1e6/1e7
+  EXPECT_NEAR(energy_short, 0.1, 1e-15);
+  VaultRunSettings paper;
+  EXPECT_DOUBLE_EQ(condition_out(cond(1, 1), 0.0, 9e6, paper) / condition_out(cond(0, 1), 9.0, 0.0, paper), 1e6);
+  // The scales follow the limits the run uses, not the paper's numbers.
+  s.sigma_u = 20e6;
+  s.stable_energy = 5.0;
+  EXPECT_DOUBLE_EQ(condition_out(cond(1, 1), 0.0, 15e6, s), 0.25);
+  EXPECT_DOUBLE_EQ(condition_out(cond(0, 1), 4.0, 0.0, s), 0.2);
+  // The literal rules take the same factors.
+  s.out_rule = OutRule::Literal;
+  EXPECT_DOUBLE_EQ(condition_out(cond(0, 1), 50.0, 0.0, s), 10.0);
+  EXPECT_DOUBLE_EQ(condition_out(cond(1, 0), 0.0, 5e6, s), 0.75);
+}
+
 TEST(VaultObjective, Eq4IsTheLogOfTheSumPlusEpsilon) {
   std::vector<ConditionOutcome> o(6);
   EXPECT_DOUBLE_EQ(vault_objective(o), std::log(1e-16));  // all met: ln(1e-16) = -36.84
