@@ -54,7 +54,7 @@ struct VaultCondition {
   int fulfil = 0;     // required: 1 = failure (unstable / cracked), 0 = intact
 };
 
-// Rows 4-6 of Table 5 in the two readings of errata E01/E02 (NOTES items 1-2).
+// Rows 4-6 of Table 5 in the two readings of errata E01/E02.
 enum class Table5Reading {
   Text,       // rows 4-5 swapped (SF 1.85 stable, 1.88 unstable, as "a similar situation" to rows
               // 2-3 says), row 6 unstable ("the arch must be unstable fulfil = 1")
