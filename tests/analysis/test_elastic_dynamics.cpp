@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "analysis/simulation.h"
+#include "energy_balance.h"
 #include "model_builders.h"
 #include "common/verification_record.h"
 
@@ -15,17 +16,8 @@ namespace {
 
 using test::json;
 
-const History& history(const RunResult& r, const std::string& name) {
-  for (const History& h : r.histories)
-    if (h.name == name) return h;
-  throw std::runtime_error("no history " + name);
-}
-
-int column(const History& h, const std::string& name) {
-  const auto it = std::find(h.columns.begin(), h.columns.end(), name);
-  if (it == h.columns.end()) throw std::runtime_error("no column " + name);
-  return static_cast<int>(it - h.columns.begin());
-}
+using test::column;
+using test::history;
 
 // Two stone blocks bonded on a fixed base block; gravity and a lateral load applied suddenly,
 // no damping: the structure vibrates about its static state, exchanging kinetic and elastic
@@ -47,15 +39,8 @@ TEST(ExplicitDynamics, UndampedVibrationConservesEnergyOver1e4Steps) {
   ASSERT_TRUE(r.success) << r.message;
   ASSERT_GE(r.steps, 10000) << "dt = " << r.time_step;
 
-  const History& e = history(r, "energy");
-  const int ext = column(e, "external_work"), kin = column(e, "kinetic"), str = column(e, "strain"),
-            itf = column(e, "interface"), dis = column(e, "interface_dissipated");
-  double max_work = 0.0, max_error = 0.0, max_dissipated = 0.0;
-  for (const auto& row : e.rows) {
-    max_work = std::max(max_work, std::abs(row[ext]));
-    max_error = std::max(max_error, std::abs(row[ext] - row[kin] - row[str] - row[itf]));
-    max_dissipated = std::max(max_dissipated, row[dis]);
-  }
+  const test::ElasticEnergyBalance b = test::elastic_energy_balance(r);
+  const double max_work = b.max_work, max_error = b.max_error, max_dissipated = b.max_dissipated;
   ASSERT_GT(max_work, 0.0);
   EXPECT_EQ(max_dissipated, 0.0) << "the joints must stay elastic in this test";
   test::record_accuracy("undamped_vibration.energy_balance", max_error / max_work, 0.01,

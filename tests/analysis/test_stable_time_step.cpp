@@ -12,6 +12,7 @@
 
 #include "analysis/explicit_dynamics.h"
 #include "analysis/simulation.h"
+#include "energy_balance.h"
 #include "model_builders.h"
 
 namespace femdem {
@@ -91,23 +92,10 @@ TEST(StableTimeStep, APulledBondedBlockIsIntegratedStablyWithTheAutomaticStep) {
   const RunResult r = run(sim, nullptr);
   ASSERT_TRUE(r.success) << r.message;
   ASSERT_GE(r.steps, 2000) << "dt = " << r.time_step;
-  double max_energy_error = 0.0, max_work = 0.0, max_dissipated = 0.0;
-  for (const History& h : r.histories) {
-    if (h.name != "energy") continue;
-    const auto col = [&h](const char* name) {
-      return static_cast<int>(std::find(h.columns.begin(), h.columns.end(), name) - h.columns.begin());
-    };
-    const int ext = col("external_work"), kin = col("kinetic"), str = col("strain"), itf = col("interface"),
-              dis = col("interface_dissipated");
-    for (const auto& row : h.rows) {
-      max_work = std::max(max_work, std::abs(row[ext]));
-      max_energy_error = std::max(max_energy_error, std::abs(row[ext] - row[kin] - row[str] - row[itf]));
-      max_dissipated = std::max(max_dissipated, row[dis]);
-    }
-  }
-  ASSERT_GT(max_work, 0.0);
-  EXPECT_EQ(max_dissipated, 0.0) << "the bond must stay pre-peak";
-  EXPECT_LT(max_energy_error / max_work, 0.01);  // issue 3: energy conserved within 1 %
+  const test::ElasticEnergyBalance e = test::elastic_energy_balance(r);
+  ASSERT_GT(e.max_work, 0.0);
+  EXPECT_EQ(e.max_dissipated, 0.0) << "the bond must stay pre-peak";
+  EXPECT_LT(e.max_error / e.max_work, 0.01);  // issue 3: energy conserved within 1 %
 }
 
 }  // namespace
