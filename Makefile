@@ -1,6 +1,6 @@
 # femdem — top-level commands. See README.md.
 #   make            build (Release)            make test          build + all CTest tests
-#   make reproduce  regenerate the paper       make reproduce-quick  reduced budgets (CI)
+#   make reproduce  regenerate the paper       make reproduce-quick  reduced budgets (a smoke run of every driver)
 #   make bench      benchmarks (medians)       make deps          install Debian packages
 #   make verification-report  measured accuracy of the verification tests
 #   make clean      remove build and outputs

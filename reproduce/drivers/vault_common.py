@@ -42,3 +42,19 @@ def run_json(cmd: list[str], path: str, progress: bool = False) -> dict:
 def conditions_met(conditions: list[dict], required: list[int]) -> int:
     """How many of the CLI's condition results have the observed flag `required` asks for."""
     return sum(c["fulfil_observed"] == q for c, q in zip(conditions, required))
+
+
+def run_json_or_failed(cmd: list[str], path: str) -> dict | None:
+    """Like run_json, but a run that exits 1 because an explicit run diverged (the CLI's failed
+    evaluation: `vault conditions` still writes its JSON with f_v null, `vault sf` writes none)
+    is returned as that JSON, or None, instead of ending the driver: the caller reports such a
+    point as diverged (no verdict) instead of dropping it."""
+    if os.path.exists(path):
+        os.remove(path)
+    proc = subprocess.run(cmd + ["--json", path], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if proc.returncode == 0 or (proc.returncode == 1 and "diverged" in (proc.stderr + proc.stdout)):
+        if not os.path.exists(path):
+            return None
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stderr}")

@@ -30,12 +30,11 @@ from __future__ import annotations
 
 import json
 import os
-import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-from vault_common import ROOT, TABLE5_REQUIRED as READINGS, conditions_met  # puts reproduce/ on sys.path
+from vault_common import ROOT, TABLE5_REQUIRED as READINGS, conditions_met, run_json_or_failed  # puts reproduce/ on sys.path
 from femdem_repro.driver_io import driver_arguments, write_results  # noqa: E402
 
 EXPERIMENT = "vault_condition_map"
@@ -91,22 +90,6 @@ POINTS_FULL = dict(POINTS_QUICK, **{
 })
 
 THRESHOLDS = [("stability", 0.33), ("crushing", 2.0), ("stability", 6.81), ("stability", 12.06)]
-
-
-def run_json_or_failed(cmd: list[str], path: str) -> dict | None:
-    """Like run_json, but a run that exits 1 because an explicit run diverged (the CLI's failed
-    evaluation: `vault conditions` still writes its JSON with f_v null, `vault sf` writes none)
-    is returned as that JSON, or None, instead of ending the driver: such a map point is reported
-    as diverged, not dropped."""
-    if os.path.exists(path):
-        os.remove(path)
-    proc = subprocess.run(cmd + ["--json", path], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if proc.returncode == 0 or (proc.returncode == 1 and "diverged" in (proc.stderr + proc.stdout)):
-        if not os.path.exists(path):
-            return None
-        with open(path, encoding="utf-8") as f:
-            return json.load(f)
-    raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stderr}")
 
 
 def evaluate(femdem: str, work: str, name: str, opts: list[str], thresholds: bool) -> dict:

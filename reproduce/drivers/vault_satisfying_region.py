@@ -17,6 +17,7 @@ the other five held there, with all six conditions still met:
      decade or more, p_n, p_t, c, p_f, G_f; linear, 1 % of the range, for mu, whose lower bound
      is 0); 1 % resolves the narrowest edges found (p_n, p_f: a few per cent wide);
   3. the edge reported is the met end of the final bracket.
+A run that diverges (the CLI's failed evaluation, exit 1: no verdict) counts as not met.
 
 What it measures and what it does not: bisection finds *a* crossing between a met and an unmet
 point, the edge of the region along that line if the region is an interval there. The kinetic
@@ -55,7 +56,8 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-from vault_common import ROOT, TABLE5_REQUIRED, conditions_met, run_json  # puts reproduce/ on sys.path
+from vault_common import (ROOT, TABLE5_REQUIRED, conditions_met, run_json,  # puts reproduce/ on sys.path
+                          run_json_or_failed)
 from femdem_repro.driver_io import driver_arguments, write_results  # noqa: E402
 
 EXPERIMENT = "vault_satisfying_region"
@@ -86,9 +88,9 @@ class Line:
         self.runs += 1
         path = os.path.join(self.work, f"conditions_{self.name}_{value:.6g}.json")
         known_pn = [] if self.option == "--pn" else ["--pn", "11.93e9"]
-        res = run_json([self.femdem, "vault", "conditions", "--table5", "adopted"] + ALLSIX + known_pn +
-                       [self.option, f"{value * self.factor:.10g}"], path)
-        if res["evaluations_failed"]:
+        res = run_json_or_failed([self.femdem, "vault", "conditions", "--table5", "adopted"] + ALLSIX + known_pn +
+                                 [self.option, f"{value * self.factor:.10g}"], path)
+        if res is None or res["evaluations_failed"]:
             return -1  # a diverged run: no verdict (counts as not met)
         return conditions_met(res["conditions"], REQUIRED)
 
