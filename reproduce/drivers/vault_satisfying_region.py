@@ -44,6 +44,15 @@ above, and `vault.region.known_set_met` (conditions the known set meets, of 6: t
 the search starts from a satisfying set). The table is printed as Markdown to the driver's log and written
 to <work-dir>/region.json. Quick mode maps G_f only (the two bounds: 2 runs).
 
+Validation across the region (full mode): Figure 12's zone III limit, the embankment height
+above which the vault collapses at SF = 1 (paper: 12.1 m; not used by the fit, so a real
+validation), for the known set and for every edge found above. `femdem vault sf --criterion
+stability` at h_e = 11, 12.06, 13, 14 m (bisection on SF to 0.01) and the SF = 1 crossing by
+linear interpolation, as `vault_sf_curve.py` extracts it (errata E18; on Figure 12's coarser
+grid the known set gives 13.4 m). Values `vault.region.zone3.known`,
+`vault.region.zone3.<name>.lo`, `.hi` and their `min`, `max`; a set whose curve does not cross
+SF = 1 within the grid has no value.
+
     /usr/bin/python3 reproduce/drivers/vault_satisfying_region.py --results out.json --mode quick \
         --work-dir /tmp/w --femdem build/solver/cli/femdem
 """
@@ -58,6 +67,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from vault_common import (ROOT, TABLE5_REQUIRED, conditions_met, run_json,  # puts reproduce/ on sys.path
                           run_json_or_failed)
+from vault_sf_curve import crossings  # noqa: E402
 from femdem_repro.driver_io import driver_arguments, write_results  # noqa: E402
 
 EXPERIMENT = "vault_satisfying_region"
@@ -75,6 +85,8 @@ PARAMETERS = [
     ("G_f", "--Gf", 1.0, 1.0, 20.0, 1.36, True),
 ]
 REQUIRED = TABLE5_REQUIRED["adopted"]
+# Around the known set's SF = 1 crossing of the stability curve (13.4 m on Figure 12's grid).
+ZONE3_HEIGHTS = "11,12.06,13,14"
 
 
 class Line:
@@ -126,6 +138,20 @@ def map_parameter(femdem: str, work: str, spec: tuple, tol: float) -> dict:
     return {"lo": lo, "hi": hi, "lo_unmet": lo_unmet, "hi_unmet": hi_unmet, "lo_at_bound": lo_unmet is None,
             "hi_at_bound": hi_unmet is None, "runs": line.runs, "bounds": [lo_b, hi_b], "known": known,
             "wall_seconds": round(time.time() - t0, 1)}
+
+
+def zone3_lower(femdem: str, work: str, tag: str, opts: list[str]) -> float | None:
+    """Figure 12's zone III limit for the known set with `opts` changed: the height where the
+    stability SF crosses 1 from above (None if it does not within ZONE3_HEIGHTS)."""
+    known_pn = [] if "--pn" in opts else ["--pn", "11.93e9"]
+    res = run_json_or_failed([femdem, "vault", "sf", "--heights", ZONE3_HEIGHTS, "--criterion", "stability",
+                              "--sf-max", "20"] + ALLSIX + known_pn + opts, os.path.join(work, f"sf_zone3_{tag}.json"))
+    if res is None:
+        return None
+    h = [r["h_e"] for r in res["heights"]]
+    sf = [r["stability"]["sf"] for r in res["heights"]]
+    x = crossings(h, sf, 1.0)
+    return x[-1] if x and sf[-1] < 1.0 else None
 
 
 def main() -> int:
@@ -195,9 +221,29 @@ def main() -> int:
         print(f"\nshare of Table 6's box (product of the lines' shares, met ends .. unmet ends): "
               f"{box['low']:.3g} .. {box['high']:.3g} in the GA's linear units, "
               f"{log_box['low']:.3g} .. {log_box['high']:.3g} with log units for p_n, p_t, c, p_f, G_f")
+    zone3: dict[str, float | None] = {}
+    if args.mode == "full":
+        # The known set and every edge inside or on the box (the met ends), each once.
+        sets = {"known": []}
+        for name, option, factor, _, _, known_v, _ in PARAMETERS:
+            for end in ("lo", "hi"):
+                x = region[name][end]
+                if x != known_v and not (name == "p_n" and x == 11.93):
+                    sets[f"{name}.{end}"] = [option, f"{x * factor:.10g}"]
+        with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+            futures = {tag: pool.submit(zone3_lower, args.femdem, work, tag, o) for tag, o in sets.items()}
+            zone3 = {tag: f.result() for tag, f in futures.items()}
+        found = [x for x in zone3.values() if x is not None]
+        for tag, x in zone3.items():
+            if x is not None:
+                values[f"vault.region.zone3.{tag}"] = x
+        if found:
+            values["vault.region.zone3.min"], values["vault.region.zone3.max"] = min(found), max(found)
+        print("\nFigure 12's zone III limit (stability SF = 1; paper 12.1 m) over the region's edges: " +
+              ", ".join(f"{t} {'-' if x is None else f'{x:.2f}'} m" for t, x in zone3.items()))
     with open(os.path.join(work, "region.json"), "w", encoding="utf-8") as f:
-        json.dump({"known_set_conditions": known["conditions"], "region": region, "tolerance": args.tolerance},
-                  f, indent=1)
+        json.dump({"known_set_conditions": known["conditions"], "region": region, "tolerance": args.tolerance,
+                   "zone3_lower": zone3}, f, indent=1)
     write_results(args.results, EXPERIMENT, args.mode, values,
                   assumptions=["E01", "E02", "E03", "E06", "A07", "A11", "A18"],
                   provenance={"command": [args.femdem, "vault", "conditions"] + ALLSIX,
