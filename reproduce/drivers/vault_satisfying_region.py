@@ -58,6 +58,7 @@ SF = 1 within the grid has no value.
 """
 from __future__ import annotations
 
+import csv
 import json
 import math
 import os
@@ -73,17 +74,30 @@ from femdem_repro.driver_io import driver_arguments, write_results  # noqa: E402
 EXPERIMENT = "vault_satisfying_region"
 # The all-six reading's run options (errata A18; solver/vault/vault_conditions.h, allsix_run_settings).
 ALLSIX = ["--mesh", "max-size", "--mesh-size", "0.26", "--mass-damping", "1"]
-# name, CLI option, GA units -> SI factor, Table 6's bounds (GA units), the known set (Table 6's
-# optimum with p_n at its lower bound: solver/vault/vault_conditions.cpp, allsix_parameters),
-# and whether to bisect in log space.
-PARAMETERS = [
-    ("p_n", "--pn", 1e9, 11.93, 596.3, 11.93, True),
-    ("p_t", "--pt", 1e9, 1.19, 59.7, 39.45, True),
-    ("mu", "--mu", 1.0, 0.0, 2.5, 0.43, False),
-    ("c", "--c", 1e6, 1.0, 1e4, 11.57, True),
-    ("p_f", "--pf", 1e9, 1.0, 1e4, 9.75, True),
-    ("G_f", "--Gf", 1.0, 1.0, 20.0, 1.36, True),
-]
+# name, CLI option, GA units -> SI factor (errata E03: penalties in GN/m; E06: c in MPa), and
+# whether to bisect in log space (the ranges that span decades).
+OPTIONS = [("p_n", "--pn", 1e9, True), ("p_t", "--pt", 1e9, True), ("mu", "--mu", 1.0, False),
+           ("c", "--c", 1e6, True), ("p_f", "--pf", 1e9, True), ("G_f", "--Gf", 1.0, True)]
+
+
+def table6() -> dict[str, float]:
+    """Table 6's Min., Max. and Opt. in GA units (reference_data/bravo2023_table6.csv)."""
+    path = os.path.join(ROOT, "reference_data", "bravo2023_table6.csv")
+    with open(path, encoding="utf-8") as f:
+        return {r["name"]: float(r["value"]) for r in csv.DictReader(line for line in f if not line.startswith("#"))}
+
+
+def parameters() -> list[tuple]:
+    """(name, option, factor, lower bound, upper bound, known set, log) per parameter; the known
+    set is Table 6's optimum with p_n at its lower bound (solver/vault/vault_conditions.cpp,
+    allsix_parameters)."""
+    t = table6()
+    return [(n, o, f, t[f"table6.min.{n}"], t[f"table6.max.{n}"],
+             t["table6.min.p_n"] if n == "p_n" else t[f"table6.opt.{n}"], log) for n, o, f, log in OPTIONS]
+
+
+PARAMETERS = parameters()
+KNOWN_PN = f"{PARAMETERS[0][5] * PARAMETERS[0][2]:.10g}"  # p_n of the known set [N/m^3]
 REQUIRED = TABLE5_REQUIRED["adopted"]
 # Around the known set's SF = 1 crossing of the stability curve (13.4 m on Figure 12's grid).
 ZONE3_HEIGHTS = "11,12.06,13,14"
@@ -99,7 +113,7 @@ class Line:
     def met(self, value: float) -> int:
         self.runs += 1
         path = os.path.join(self.work, f"conditions_{self.name}_{value:.6g}.json")
-        known_pn = [] if self.option == "--pn" else ["--pn", "11.93e9"]
+        known_pn = [] if self.option == "--pn" else ["--pn", KNOWN_PN]
         res = run_json_or_failed([self.femdem, "vault", "conditions", "--table5", "adopted"] + ALLSIX + known_pn +
                                  [self.option, f"{value * self.factor:.10g}"], path)
         if res is None or res["evaluations_failed"]:
@@ -143,7 +157,7 @@ def map_parameter(femdem: str, work: str, spec: tuple, tol: float) -> dict:
 def zone3_lower(femdem: str, work: str, tag: str, opts: list[str]) -> float | None:
     """Figure 12's zone III limit for the known set with `opts` changed: the height where the
     stability SF crosses 1 from above (None if it does not within ZONE3_HEIGHTS)."""
-    known_pn = [] if "--pn" in opts else ["--pn", "11.93e9"]
+    known_pn = [] if "--pn" in opts else ["--pn", KNOWN_PN]
     res = run_json_or_failed([femdem, "vault", "sf", "--heights", ZONE3_HEIGHTS, "--criterion", "stability",
                               "--sf-max", "20"] + ALLSIX + known_pn + opts, os.path.join(work, f"sf_zone3_{tag}.json"))
     if res is None:
@@ -164,7 +178,7 @@ def main() -> int:
     work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
     os.makedirs(work, exist_ok=True)
     t0 = time.time()
-    known = run_json([args.femdem, "vault", "conditions", "--table5", "adopted"] + ALLSIX + ["--pn", "11.93e9"],
+    known = run_json([args.femdem, "vault", "conditions", "--table5", "adopted"] + ALLSIX + ["--pn", KNOWN_PN],
                      os.path.join(work, "conditions_known_set.json"))
     known_met = conditions_met(known["conditions"], REQUIRED)
     values: dict[str, float] = {"vault.region.known_set_met": known_met}
@@ -228,7 +242,7 @@ def main() -> int:
         for name, option, factor, _, _, known_v, _ in PARAMETERS:
             for end in ("lo", "hi"):
                 x = region[name][end]
-                if x != known_v and not (name == "p_n" and x == 11.93):
+                if x != known_v:
                     sets[f"{name}.{end}"] = [option, f"{x * factor:.10g}"]
         with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             futures = {tag: pool.submit(zone3_lower, args.femdem, work, tag, o) for tag, o in sets.items()}
