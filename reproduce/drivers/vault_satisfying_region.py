@@ -98,6 +98,12 @@ def parameters() -> list[tuple]:
 
 PARAMETERS = parameters()
 KNOWN_PN = f"{PARAMETERS[0][5] * PARAMETERS[0][2]:.10g}"  # p_n of the known set [N/m^3]
+
+
+def run_options(option: str = "") -> list[str]:
+    """The all-six reading's options with the known set's p_n, unless `option` sets p_n (the
+    CLI's other defaults are Table 6's optimum, the rest of the known set)."""
+    return ALLSIX + ([] if option == "--pn" else ["--pn", KNOWN_PN])
 REQUIRED = TABLE5_REQUIRED["adopted"]
 # Around the known set's SF = 1 crossing of the stability curve (13.4 m on Figure 12's grid).
 ZONE3_HEIGHTS = "11,12.06,13,14"
@@ -113,9 +119,8 @@ class Line:
     def met(self, value: float) -> int:
         self.runs += 1
         path = os.path.join(self.work, f"conditions_{self.name}_{value:.6g}.json")
-        known_pn = [] if self.option == "--pn" else ["--pn", KNOWN_PN]
-        res = run_json_or_failed([self.femdem, "vault", "conditions", "--table5", "adopted"] + ALLSIX + known_pn +
-                                 [self.option, f"{value * self.factor:.10g}"], path)
+        res = run_json_or_failed([self.femdem, "vault", "conditions", "--table5", "adopted"] +
+                                 run_options(self.option) + [self.option, f"{value * self.factor:.10g}"], path)
         if res is None or res["evaluations_failed"]:
             return -1  # a diverged run: no verdict (counts as not met)
         return conditions_met(res["conditions"], REQUIRED)
@@ -157,9 +162,9 @@ def map_parameter(femdem: str, work: str, spec: tuple, tol: float) -> dict:
 def zone3_lower(femdem: str, work: str, tag: str, opts: list[str]) -> float | None:
     """Figure 12's zone III limit for the known set with `opts` changed: the height where the
     stability SF crosses 1 from above (None if it does not within ZONE3_HEIGHTS)."""
-    known_pn = [] if "--pn" in opts else ["--pn", KNOWN_PN]
     res = run_json_or_failed([femdem, "vault", "sf", "--heights", ZONE3_HEIGHTS, "--criterion", "stability",
-                              "--sf-max", "20"] + ALLSIX + known_pn + opts, os.path.join(work, f"sf_zone3_{tag}.json"))
+                              "--sf-max", "20"] + run_options(opts[0] if opts else "") + opts,
+                             os.path.join(work, f"sf_zone3_{tag}.json"))
     if res is None:
         return None
     h = [r["h_e"] for r in res["heights"]]
@@ -178,7 +183,7 @@ def main() -> int:
     work = args.work_dir or os.path.join(ROOT, "reproduce", "output", "work", EXPERIMENT)
     os.makedirs(work, exist_ok=True)
     t0 = time.time()
-    known = run_json([args.femdem, "vault", "conditions", "--table5", "adopted"] + ALLSIX + ["--pn", KNOWN_PN],
+    known = run_json([args.femdem, "vault", "conditions", "--table5", "adopted"] + run_options(),
                      os.path.join(work, "conditions_known_set.json"))
     known_met = conditions_met(known["conditions"], REQUIRED)
     values: dict[str, float] = {"vault.region.known_set_met": known_met}
