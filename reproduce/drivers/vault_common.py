@@ -58,3 +58,14 @@ def run_json_or_failed(cmd: list[str], path: str) -> dict | None:
         with open(path, encoding="utf-8") as f:
             return json.load(f)
     raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stderr}")
+
+
+def table6_rows() -> dict:
+    """Table 6's reference rows (reference_data/bravo2023_table6.csv, read by the framework's
+    reference reader): name -> Row with .printed and .value (GA units)."""
+    from femdem_repro.reference import read_reference_file  # reproduce/ is on sys.path (above)
+    problems: list[str] = []
+    ref = read_reference_file(os.path.join(ROOT, "reference_data", "bravo2023_table6.csv"), problems)
+    if problems:
+        raise SystemExit("bravo2023_table6.csv: " + "; ".join(problems))
+    return {r.name: r for r in ref.rows}

@@ -45,14 +45,13 @@ beside the paper's is printed as Markdown to the driver's log and written to
 """
 from __future__ import annotations
 
-import csv
 import json
 import math
 import os
 import sys
 import time
 
-from vault_common import ROOT, run_json  # puts reproduce/ on sys.path
+from vault_common import ROOT, run_json, table6_rows  # puts reproduce/ on sys.path
 from femdem_repro.driver_io import VAULT_READING_FLAGS, driver_arguments, parse_readings, reading_flags, write_results  # noqa: E402
 
 EXPERIMENT = "vault_identification"
@@ -128,10 +127,7 @@ def summarise(prefix: str, runs: list[dict], values: dict, intervals: dict | Non
 
 
 def paper_optimum() -> dict[str, str]:
-    path = os.path.join(ROOT, "reference_data", "bravo2023_table6.csv")
-    with open(path, encoding="utf-8") as f:
-        rows = csv.DictReader(line for line in f if not line.startswith("#"))
-        return {r["name"]: r["printed"] for r in rows}
+    return {name: r.printed for name, r in table6_rows().items()}
 
 
 def table6_markdown(runs: dict[str, list[dict]], spreads: dict[str, dict]) -> str:

@@ -58,7 +58,6 @@ SF = 1 within the grid has no value.
 """
 from __future__ import annotations
 
-import csv
 import json
 import math
 import os
@@ -67,7 +66,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 from vault_common import (ROOT, TABLE5_REQUIRED, conditions_met, run_json,  # puts reproduce/ on sys.path
-                          run_json_or_failed)
+                          run_json_or_failed, table6_rows)
 from vault_sf_curve import crossings  # noqa: E402
 from femdem_repro.driver_io import driver_arguments, write_results  # noqa: E402
 
@@ -80,18 +79,11 @@ OPTIONS = [("p_n", "--pn", 1e9, True), ("p_t", "--pt", 1e9, True), ("mu", "--mu"
            ("c", "--c", 1e6, True), ("p_f", "--pf", 1e9, True), ("G_f", "--Gf", 1.0, True)]
 
 
-def table6() -> dict[str, float]:
-    """Table 6's Min., Max. and Opt. in GA units (reference_data/bravo2023_table6.csv)."""
-    path = os.path.join(ROOT, "reference_data", "bravo2023_table6.csv")
-    with open(path, encoding="utf-8") as f:
-        return {r["name"]: float(r["value"]) for r in csv.DictReader(line for line in f if not line.startswith("#"))}
-
-
 def parameters() -> list[tuple]:
     """(name, option, factor, lower bound, upper bound, known set, log) per parameter; the known
     set is Table 6's optimum with p_n at its lower bound (solver/vault/vault_conditions.cpp,
     allsix_parameters)."""
-    t = table6()
+    t = {name: r.value for name, r in table6_rows().items()}  # Table 6 in GA units
     return [(n, o, f, t[f"table6.min.{n}"], t[f"table6.max.{n}"],
              t["table6.min.p_n"] if n == "p_n" else t[f"table6.opt.{n}"], log) for n, o, f, log in OPTIONS]
 
